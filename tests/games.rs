@@ -5,6 +5,8 @@
 
 mod builders;
 
+use tgac::diagnostic::Diagnostic;
+use tgac::solver::game::Algorithm;
 use tgac::solver::{self, Decision, Options, Verdict};
 use tgac::ta::builder::{NetBuilder, var_op};
 use tgac::ta::{BinOp, Expr, Network, Prop, Query, Rel};
@@ -18,12 +20,24 @@ fn not(p: Prop) -> Prop {
     Prop::Not(Box::new(p))
 }
 
+/// The verdict of the on-the-fly algorithm; the backward one, where the discrete
+/// graph is acyclic, must give the same (otherwise it refuses with E0611).
 fn solve(net: &Network, q: &Query) -> Verdict {
-    match solver::decide(net, q, &mut Options::default(), true).expect("solves") {
+    let verdict = solve_with(net, q, Algorithm::OnTheFly).expect("solves");
+    match solve_with(net, q, Algorithm::Backward) {
+        Ok(v) => assert_eq!(v, verdict, "backward and on-the-fly disagree"),
+        Err(d) => assert_eq!(d.code, "E0611", "{}", d.message),
+    }
+    verdict
+}
+
+fn solve_with(net: &Network, q: &Query, algorithm: Algorithm) -> Result<Verdict, Box<Diagnostic>> {
+    let mut opts = Options { algorithm, ..Options::default() };
+    match solver::decide(net, q, &mut opts, true).map_err(Box::new)? {
         Decision::Decided { verdict, evidence, .. } => {
             let ev = evidence.expect("evidence requested");
             assert!(ev.text.contains("State:") || ev.rules == 0, "{}", ev.text);
-            verdict
+            Ok(verdict)
         }
         Decision::Unknown { limit, .. } => panic!("no verdict: {limit}"),
     }
@@ -71,6 +85,51 @@ impl One {
 type Case = (&'static str, fn() -> Verdict, Verdict);
 
 const CASES: &[Case] = &[
+    // Cyclic discrete graphs (the backward algorithm refuses them, E0611): the
+    // controller goes round l0 -> l1 -> l0 as often as it likes and leaves from l1
+    // to the goal once x >= 2 there.
+    (
+        "cycle the controller leaves",
+        || {
+            let mut g = one();
+            let l1 = g.b.loc(g.a, "l1");
+            g.b.edge(g.a, g.l0, l1).when(g.x, Rel::Ge, 1).reset(g.x);
+            g.b.edge(g.a, l1, g.l0).reset(g.x);
+            g.b.edge(g.a, l1, g.goal).when(g.x, Rel::Ge, 2);
+            g.reach()
+        },
+        WIN,
+    ),
+    // Nature is forced round l0 -> l1 -> l0 by the invariants x <= 2 forever; the
+    // bad location is never entered: the safety game is won.
+    (
+        "forced cycle that stays safe",
+        || {
+            let mut g = one();
+            let l1 = g.b.loc(g.a, "l1");
+            g.b.loc_mut(g.a, g.l0).inv(g.x, 2);
+            g.b.loc_mut(g.a, l1).inv(g.x, 2);
+            g.b.edge(g.a, g.l0, l1).reset(g.x).nature();
+            g.b.edge(g.a, l1, g.l0).reset(g.x).nature();
+            g.safety()
+        },
+        WIN,
+    ),
+    // The same cycle with a way out for nature from l1 into bad: lost.
+    (
+        "forced cycle with a way into bad",
+        || {
+            let mut g = one();
+            let l1 = g.b.loc(g.a, "l1");
+            g.b.loc_mut(g.a, g.l0).inv(g.x, 2);
+            g.b.loc_mut(g.a, l1).inv(g.x, 2);
+            g.b.edge(g.a, g.l0, l1).reset(g.x).nature();
+            g.b.edge(g.a, l1, g.l0).reset(g.x).nature();
+            g.b.edge(g.a, l1, g.bad).nature();
+            g.safety()
+        },
+        LOSE,
+    ),
     // The controller takes its edge at x = 2.
     (
         "unforced controllable move",
@@ -506,6 +565,29 @@ fn known_answer_games() {
     }
     assert!(CASES.len() >= 20);
     assert!(failed.is_empty(), "{}", failed.join("\n"));
+}
+
+/// `--algorithm backward` refuses a cyclic discrete graph (E0611) and names a state
+/// on the cycle; `auto` (the default) decides it with the on-the-fly algorithm, and
+/// decides an acyclic game with whichever algorithm it ends with.
+#[test]
+fn backward_needs_an_acyclic_graph_and_auto_falls_back() {
+    let mut g = one();
+    let l1 = g.b.loc(g.a, "l1");
+    g.b.edge(g.a, g.l0, l1).reset(g.x);
+    g.b.edge(g.a, l1, g.l0).reset(g.x);
+    g.b.edge(g.a, l1, g.goal).when(g.x, Rel::Ge, 2);
+    let net = g.b.build();
+    let q = Query::Reach { goal: at(g.a, g.goal) };
+    let err = solve_with(&net, &q, Algorithm::Backward).unwrap_err();
+    assert_eq!(err.code, "E0611");
+    assert!(err.message.contains("A.l0") || err.message.contains("A.l1"), "{}", err.message);
+    match solver::decide(&net, &q, &mut Options::default(), false).unwrap() {
+        Decision::Decided { verdict, stats, .. } => {
+            assert_eq!((verdict, stats.algorithm), (WIN, Algorithm::OnTheFly))
+        }
+        Decision::Unknown { limit, .. } => panic!("no verdict: {limit}"),
+    }
 }
 
 /// An update out of its range is a run-time error (E0601), as in UPPAAL.

@@ -22,6 +22,7 @@ mod stnu;
 
 use rand::{RngExt, SeedableRng};
 use stnu::{Stnu, to_game, with_horizon};
+use tgac::solver::game::Algorithm;
 use tgac::solver::{self, Decision, Options, Verdict};
 
 // ---------------------------------------------------------------- the oracle
@@ -137,14 +138,19 @@ fn all_max_consistent(
 }
 
 /// The solver's verdict; with the strategy extracted and checked on the closed
-/// loop (a failed check is an error) or the counter-play extracted.
+/// loop (a failed check is an error) or the counter-play extracted. Both game
+/// algorithms must agree (the games of STNUs have acyclic discrete graphs).
 fn solver_dc(s: &Stnu) -> bool {
     let net = to_game(s);
-    let mut opts = Options::default();
-    match solver::decide(&net, &net.queries[0], &mut opts, true).expect("solves and checks") {
-        Decision::Decided { verdict, .. } => verdict == Verdict::Controllable,
-        Decision::Unknown { limit, .. } => panic!("no verdict: {limit}"),
-    }
+    let [forward, backward] = [Algorithm::OnTheFly, Algorithm::Backward].map(|algorithm| {
+        let mut opts = Options { algorithm, ..Options::default() };
+        match solver::decide(&net, &net.queries[0], &mut opts, true).expect("solves and checks") {
+            Decision::Decided { verdict, .. } => verdict == Verdict::Controllable,
+            Decision::Unknown { limit, .. } => panic!("no verdict: {limit}"),
+        }
+    });
+    assert_eq!(forward, backward, "the algorithms disagree on {s:?}");
+    forward
 }
 
 /// DESIGN.md §4: contingent A->C in [1,3] (A = Z, C = 1), B = 2 with B-A in [0, ab],

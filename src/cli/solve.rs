@@ -43,8 +43,32 @@ pub struct Args {
     /// memory available at start).
     #[arg(long, value_name = "MIB")]
     pub max_memory: Option<u64>,
+    /// Which game algorithm.
+    #[arg(long, value_enum, default_value_t = AlgorithmArg::Auto)]
+    pub algorithm: AlgorithmArg,
     #[command(flatten)]
     pub lowering: super::build::LowerArgs,
+}
+
+#[derive(Copy, Clone, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum AlgorithmArg {
+    /// `backward` when the discrete graph is acyclic (lowered plans are), else `on-the-fly`
+    Auto,
+    /// Forward exploration of zones with backward propagation (Cassez et al. 2005)
+    OnTheFly,
+    /// One exact evaluation per discrete state, successors first (acyclic graphs only)
+    Backward,
+}
+
+impl AlgorithmArg {
+    fn algorithm(self) -> solver::game::Algorithm {
+        use solver::game::Algorithm;
+        match self {
+            AlgorithmArg::Auto => Algorithm::Auto,
+            AlgorithmArg::OnTheFly => Algorithm::OnTheFly,
+            AlgorithmArg::Backward => Algorithm::Backward,
+        }
+    }
 }
 
 #[derive(Copy, Clone, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -79,6 +103,7 @@ pub fn run(args: Args, session: &mut Session) -> Option<ExitCode> {
         max_states: args.max_states,
         timeout: args.timeout.map(Duration::from_secs_f64),
         max_memory: Some(args.max_memory.map_or_else(default_memory, |m| m << 20)),
+        algorithm: args.algorithm.algorithm(),
         progress: if tty && session.error_format == ErrorFormat::Human {
             Some(&mut hook)
         } else {
@@ -145,6 +170,7 @@ fn report(args: &Args, decision: &Decision, session: &mut Session) -> Option<Exi
                     let mut v = serde_json::json!({
                         "verdict": verdict,
                         "query": args.query,
+                        "algorithm": stats.algorithm,
                         "states": stats.states,
                         "discrete_states": stats.discrete_states,
                         "zones": stats.zones,
@@ -168,7 +194,8 @@ fn report(args: &Args, decision: &Decision, session: &mut Session) -> Option<Exi
 fn print_stats(s: &Stats, peak_kib: Option<u64>) {
     let mem = peak_kib.map_or("?".into(), |k| format!("{:.1} MiB", k as f64 / 1024.0));
     out!(
-        "  {} symbolic states ({} discrete), {} zones, {:.3} s, peak memory {mem}",
+        "  {}: {} symbolic states ({} discrete), {} zones, {:.3} s, peak memory {mem}",
+        s.algorithm.text(),
         s.states,
         s.discrete_states,
         s.zones,

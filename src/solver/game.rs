@@ -32,6 +32,34 @@ use crate::ta::{Network, Prop, Query};
 use std::collections::{BinaryHeap, HashMap, VecDeque};
 use std::time::{Duration, Instant};
 
+mod backward;
+use backward::Backward;
+
+/// Which algorithm solves the game.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Algorithm {
+    /// The backward algorithm when the discrete graph is acyclic and at most
+    /// [`AUTO_DISCRETE_CAP`] states large, else the on-the-fly one.
+    #[default]
+    Auto,
+    /// Forward exploration of zones with backward propagation (CDFLL05).
+    OnTheFly,
+    /// One exact evaluation per discrete state, successors first, over the whole
+    /// (acyclic) discrete graph; see `game/backward.rs`.
+    Backward,
+}
+
+impl Algorithm {
+    pub fn text(self) -> &'static str {
+        match self {
+            Algorithm::Auto => "auto",
+            Algorithm::OnTheFly => "on-the-fly",
+            Algorithm::Backward => "backward",
+        }
+    }
+}
+
 /// Which player plays the reachability game.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Reacher {
@@ -75,6 +103,8 @@ impl std::fmt::Display for Limit {
 
 #[derive(Clone, Debug, Default, serde::Serialize)]
 pub struct Stats {
+    /// The algorithm that decided (or was stopped).
+    pub algorithm: Algorithm,
     /// Symbolic states explored.
     pub states: usize,
     pub discrete_states: usize,
@@ -94,6 +124,7 @@ pub struct Options<'a> {
     pub timeout: Option<Duration>,
     /// Resident memory ceiling in bytes (read from /proc/self/status).
     pub max_memory: Option<u64>,
+    pub algorithm: Algorithm,
     pub progress: Option<&'a mut dyn FnMut(&Stats)>,
 }
 
@@ -173,6 +204,7 @@ pub struct Game<'n> {
     pub syms: Vec<Sym>,
     index: HashMap<Discrete, usize>,
     rank: u64,
+    algorithm: Algorithm,
 }
 
 pub struct Solved<'n> {
@@ -188,62 +220,152 @@ pub enum Outcome<'n> {
     Unknown { limit: Limit, stats: Stats },
 }
 
-/// Solves `query` on `net`.
+/// Solves `query` on `net` with the algorithm `opts.algorithm` picks.
 pub fn solve<'n>(
     net: &'n Network,
     query: &Query,
     opts: &mut Options,
 ) -> Result<Outcome<'n>, Diagnostic> {
-    let obj = Objective::of(query);
-    let sys = System::new(net, &[&obj.goal, &obj.bad])?;
-    let mut game =
-        Game { sys, obj, ds: Vec::new(), syms: Vec::new(), index: HashMap::new(), rank: 0 };
-    let d0 = game.sys.initial();
-    let z0 = game.sys.initial_zone(&d0)?;
-    let d0 = game.intern(d0)?;
-    let s0 = game.add_sym(d0, z0);
-    let start = Instant::now();
-    let mut explore = VecDeque::from([s0]);
-    let mut back: BinaryHeap<usize> = BinaryHeap::new();
-    let mut stats = Stats::default();
-    let mut tick = 0u64;
-    let mut last_progress = Instant::now();
-    let decided_early = loop {
-        tick += 1;
-        if let Some(limit) = check_limits(opts, &game, start, tick) {
-            stats = game.stats(start, explore.len(), stats.evaluations);
-            return Ok(Outcome::Unknown { limit, stats });
-        }
-        if let Some(p) = opts.progress.as_mut()
-            && last_progress.elapsed() > Duration::from_millis(100)
-        {
-            last_progress = Instant::now();
-            p(&game.stats(start, explore.len(), stats.evaluations));
-        }
-        if let Some(s) = back.pop() {
-            game.syms[s].queued = false;
-            stats.evaluations += 1;
-            if game.reevaluate(s, &mut back) && game.initial_won(d0) {
-                break true;
-            }
-        } else if let Some(s) = explore.pop_front() {
-            if game.syms[s].subsumed {
-                continue;
-            }
-            game.expand(s, &mut explore)?;
-            game.enqueue(s, &mut back);
-        } else {
-            break false;
-        }
+    let fresh = || -> Result<Game<'n>, Diagnostic> {
+        let obj = Objective::of(query);
+        Ok(Game::new(System::new(net, &[&obj.goal, &obj.bad])?, obj))
     };
-    let reacher_wins = game.initial_won(d0);
-    let controller_wins = match game.obj.reacher {
-        Reacher::Controller => reacher_wins,
-        Reacher::Nature => !reacher_wins,
-    };
-    let verdict = if controller_wins { Verdict::Controllable } else { Verdict::NotControllable };
-    let stats = game.stats(start, explore.len(), stats.evaluations);
-    Ok(Outcome::Decided(Box::new(Solved { verdict, stats, game, complete: !decided_early })))
+    match opts.algorithm {
+        Algorithm::OnTheFly => fresh()?.on_the_fly(opts),
+        Algorithm::Backward => match fresh()?.backward(opts, None)? {
+            Backward::Solved(outcome) => Ok(outcome),
+            Backward::NotApplicable(why) => Err(not_applicable(&why)),
+        },
+        Algorithm::Auto => {
+            let start = Instant::now();
+            if let Some(outcome) =
+                phase(opts, start, AUTO_FORWARD_BUDGET, |o| fresh()?.on_the_fly(o))?
+            {
+                return Ok(outcome);
+            }
+            match fresh()?.backward(&mut remaining(opts, start), Some(AUTO_DISCRETE_CAP))? {
+                Backward::Solved(outcome) => Ok(outcome),
+                Backward::NotApplicable(_) => fresh()?.on_the_fly(&mut remaining(opts, start)),
+            }
+        }
+    }
+}
+
+/// `--algorithm auto` first tries the on-the-fly algorithm with this many symbolic
+/// states (small games are decided long before), then the backward one.
+pub const AUTO_FORWARD_BUDGET: usize = 10_000;
+
+/// `--algorithm auto` gives up the backward algorithm beyond this many discrete states.
+pub const AUTO_DISCRETE_CAP: usize = 250_000;
+
+/// Runs `solve` with at most `budget` symbolic states (or the user's smaller limit);
+/// `None` when the budget, not the user's limit, stopped it.
+fn phase<'n>(
+    opts: &mut Options,
+    start: Instant,
+    budget: usize,
+    solve: impl FnOnce(&mut Options) -> Result<Outcome<'n>, Diagnostic>,
+) -> Result<Option<Outcome<'n>>, Diagnostic> {
+    let user = opts.max_states;
+    if user.is_some_and(|n| n <= budget) {
+        return solve(opts).map(Some);
+    }
+    let mut limited = remaining(opts, start);
+    limited.max_states = Some(budget);
+    match solve(&mut limited)? {
+        Outcome::Unknown { limit: Limit::States(_), .. } => Ok(None),
+        outcome => Ok(Some(outcome)),
+    }
+}
+
+/// `opts` with the time left since `start` (the limits hold for the whole solve).
+fn remaining<'a, 'b>(opts: &'b mut Options<'a>, start: Instant) -> Options<'b> {
+    Options {
+        max_states: opts.max_states,
+        timeout: opts.timeout.map(|t| t.saturating_sub(start.elapsed())),
+        max_memory: opts.max_memory,
+        algorithm: opts.algorithm,
+        progress: opts.progress.as_mut().map(|p| &mut **p as &mut dyn FnMut(&Stats)),
+    }
+}
+
+fn not_applicable(why: &str) -> Diagnostic {
+    Diagnostic::error(
+        "E0611",
+        format!("the backward algorithm needs an acyclic discrete graph, and {why}"),
+    )
+    .help("use `--algorithm on-the-fly` (or `auto`, which falls back to it)")
+}
+
+impl<'n> Game<'n> {
+    fn new(sys: System<'n>, obj: Objective) -> Game<'n> {
+        Game {
+            sys,
+            obj,
+            ds: Vec::new(),
+            syms: Vec::new(),
+            index: HashMap::new(),
+            rank: 0,
+            algorithm: Algorithm::OnTheFly,
+        }
+    }
+
+    /// The on-the-fly algorithm: forward exploration interleaved with backward
+    /// propagation, until the initial state is decided or nothing is left.
+    fn on_the_fly(mut self, opts: &mut Options) -> Result<Outcome<'n>, Diagnostic> {
+        let d0 = self.sys.initial();
+        let z0 = self.sys.initial_zone(&d0)?;
+        let d0 = self.intern(d0)?;
+        let s0 = self.add_sym(d0, z0);
+        let start = Instant::now();
+        let mut explore = VecDeque::from([s0]);
+        let mut back: BinaryHeap<usize> = BinaryHeap::new();
+        let mut stats = Stats::default();
+        let mut tick = 0u64;
+        let mut last_progress = Instant::now();
+        let decided_early = loop {
+            tick += 1;
+            if let Some(limit) = check_limits(opts, &self, start, tick) {
+                stats = self.stats(start, explore.len(), stats.evaluations);
+                return Ok(Outcome::Unknown { limit, stats });
+            }
+            if let Some(p) = opts.progress.as_mut()
+                && last_progress.elapsed() > Duration::from_millis(100)
+            {
+                last_progress = Instant::now();
+                p(&self.stats(start, explore.len(), stats.evaluations));
+            }
+            if let Some(s) = back.pop() {
+                self.syms[s].queued = false;
+                stats.evaluations += 1;
+                if self.reevaluate(s, &mut back) && self.initial_won(d0) {
+                    break true;
+                }
+            } else if let Some(s) = explore.pop_front() {
+                if self.syms[s].subsumed {
+                    continue;
+                }
+                self.expand(s, &mut explore)?;
+                self.enqueue(s, &mut back);
+            } else {
+                break false;
+            }
+        };
+        let stats = self.stats(start, explore.len(), stats.evaluations);
+        Ok(self.decided(stats, !decided_early))
+    }
+
+    /// The outcome once the initial state's winner is known.
+    fn decided(self, stats: Stats, complete: bool) -> Outcome<'n> {
+        let reacher_wins = self.initial_won(self.initial());
+        let controller_wins = match self.obj.reacher {
+            Reacher::Controller => reacher_wins,
+            Reacher::Nature => !reacher_wins,
+        };
+        let verdict =
+            if controller_wins { Verdict::Controllable } else { Verdict::NotControllable };
+        Outcome::Decided(Box::new(Solved { verdict, stats, game: self, complete }))
+    }
 }
 
 fn check_limits(opts: &Options, game: &Game, start: Instant, tick: u64) -> Option<Limit> {
@@ -543,6 +665,7 @@ impl<'n> Game<'n> {
 
     fn stats(&self, start: Instant, waiting: usize, evaluations: usize) -> Stats {
         Stats {
+            algorithm: self.algorithm,
             states: self.syms.len(),
             discrete_states: self.ds.len(),
             waiting,

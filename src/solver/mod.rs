@@ -140,4 +140,13 @@ constants (in invariants, guards, resets and queries) up to 536,870,911 in absol
 larger one (for instance a plan whose horizon is near the 64-bit limit) is refused instead of \
 being truncated. Use a coarser time unit or a shorter horizon.",
     },
+    CodeInfo {
+        code: "E0611",
+        title: "the backward algorithm needs an acyclic discrete graph",
+        explanation: "`tgac solve --algorithm backward` evaluates every discrete state once, after \
+all of its successors, which is exact only when no discrete state can come back (networks lowered \
+from plans never come back: every move ends a token or breaks a requirement). This network has a \
+cycle of discrete states through the one named. Use `--algorithm on-the-fly`, or `auto`, which \
+picks the backward algorithm only for acyclic graphs.",
+    },
 ];
