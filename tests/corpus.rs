@@ -19,7 +19,15 @@ enum Check {
     /// `tgac check` (a plan alone) or `tgac build` (a domain and a plan): success, or
     /// exit 1 with the given diagnostic code.
     Cli(Expect),
+    /// `tgac solve DOMAIN PLAN ARGS --max-states N --format json` gives the verdict.
+    Solves { args: &'static [&'static str], verdict: &'static str },
 }
+
+/// The paper's uncontrollable activities of the GOAC domain.
+const PAPER_UNCONTROLLABLE: &str = "GoingTo,MovingTo,Camera.TakingPicture,Communicating";
+
+/// States the solver may use on a corpus plan (a regression bound, not a timing).
+const MAX_STATES: &str = "200000";
 
 #[derive(Clone, Copy, Debug)]
 enum Expect {
@@ -92,9 +100,48 @@ fn plan_cases(corpus: &Path) -> Vec<Case> {
         } else {
             Expect::Fails("E0401")
         };
-        cases.push(Case { name, files: vec![domain.clone(), p], check: Check::Cli(expect) });
+        let files = vec![domain.clone(), p];
+        if matches!(expect, Expect::Builds) {
+            cases.extend(solve_cases(&name, &files));
+        }
+        cases.push(Case { name, files, check: Check::Cli(expect) });
     }
     cases
+}
+
+/// The consistent GOAC plan solved as planned (only the visibility window is
+/// nature's) and with the paper's uncontrollable activities.
+fn solve_cases(name: &str, files: &[PathBuf]) -> Vec<Case> {
+    let runs: [(&[&str], &str); 2] = [
+        (&[], "controllable"),
+        (&["--uncontrollable", PAPER_UNCONTROLLABLE], "controllable"),
+    ];
+    runs.into_iter()
+        .map(|(args, verdict)| Case {
+            name: format!("{name} solve {}", args.join(" ")),
+            files: files.to_vec(),
+            check: Check::Solves { args, verdict },
+        })
+        .collect()
+}
+
+/// `tgac solve` on a domain and a plan: the verdict of its JSON line.
+fn run_solve(case: &Case, args: &[&str], verdict: &str) -> Result<(), String> {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_tgac"))
+        .arg("solve")
+        .args(&case.files)
+        .args(args)
+        .args(["--max-states", MAX_STATES, "--format", "json", "--error-format", "json"])
+        .output()
+        .map_err(|e| e.to_string())?;
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let got: serde_json::Value = serde_json::from_str(stdout.trim())
+        .map_err(|e| format!("{e}: {stdout}\n{}", String::from_utf8_lossy(&out.stderr)))?;
+    if got["verdict"] == verdict.replace(' ', "-") {
+        Ok(())
+    } else {
+        Err(format!("expected {verdict}, got {got}"))
+    }
 }
 
 /// Runs the `tgac` binary as a user would: `check` for one file, `build` for two.
@@ -118,8 +165,10 @@ fn run_cli(case: &Case, expect: Expect) -> Result<(), String> {
 }
 
 fn run(case: &Case) -> Result<(), String> {
-    if let Check::Cli(expect) = case.check {
-        return run_cli(case, expect);
+    match case.check {
+        Check::Cli(expect) => return run_cli(case, expect),
+        Check::Solves { args, verdict } => return run_solve(case, args, verdict),
+        _ => {}
     }
     let mut sources = SourceMap::new();
     let mut diags = Vec::new();

@@ -16,6 +16,7 @@
 use super::game::{Game, Reacher};
 use super::semantics::{Discrete, Move, join};
 use super::zone::Federation;
+use std::collections::{HashSet, VecDeque};
 
 /// Who plays a strategy.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
@@ -61,20 +62,48 @@ impl Strategy {
     }
 }
 
-/// The controller's winning strategy of a game the controller won.
+/// The controller's winning strategy of a game the controller won, on the discrete
+/// states a play can reach when the controller follows it.
 pub fn controller_strategy(game: &Game) -> Strategy {
-    match game.obj.reacher {
-        Reacher::Controller => reacher_strategy(game, Player::Controller),
-        Reacher::Nature => opponent_strategy(game, Player::Controller),
-    }
+    reachable_strategy(game, Player::Controller)
 }
 
-/// Nature's counter-strategy of a game the controller lost.
+/// Nature's counter-strategy of a game the controller lost, on the discrete states
+/// a play can reach when nature follows it (the controller may do anything it can).
 pub fn nature_strategy(game: &Game) -> Strategy {
-    match game.obj.reacher {
-        Reacher::Controller => opponent_strategy(game, Player::Nature),
-        Reacher::Nature => reacher_strategy(game, Player::Nature),
+    reachable_strategy(game, Player::Nature)
+}
+
+/// `player`'s strategy, its rules computed state by state in a breadth-first search
+/// from the initial state that follows every move of the other player and the moves
+/// that `player`'s rules take.
+fn reachable_strategy(game: &Game, player: Player) -> Strategy {
+    let reacher = match game.obj.reacher {
+        Reacher::Controller => Player::Controller,
+        Reacher::Nature => Player::Nature,
+    };
+    let mut seen = HashSet::from([game.initial()]);
+    let mut queue = VecDeque::from([game.initial()]);
+    let mut states = Vec::new();
+    while let Some(d) = queue.pop_front() {
+        let rules = if player == reacher {
+            reacher_rules(game, d, player)
+        } else {
+            opponent_rules(game, d, player)
+        };
+        let ds = &game.ds[d];
+        for m in &ds.moves {
+            let follows = !plays(m, player)
+                || rules.iter().any(|r| r.action == Action::Take(m.parts.clone()));
+            if let Some(t) = target(game, m).filter(|t| follows && seen.insert(*t)) {
+                queue.push_back(t);
+            }
+        }
+        if !rules.is_empty() {
+            states.push(StateRules { disc: ds.disc.clone(), rules });
+        }
     }
+    Strategy { player, states }
 }
 
 fn plays(m: &Move, p: Player) -> bool {
@@ -86,75 +115,69 @@ fn target(game: &Game, m: &Move) -> Option<usize> {
     game.find(&m.target)
 }
 
-fn reacher_strategy(game: &Game, player: Player) -> Strategy {
-    let mut states = Vec::new();
-    for (d, ds) in game.ds.iter().enumerate() {
-        // Where the reacher has already won, nothing is left to do.
-        let done = match player {
-            Player::Controller => ds.goal.clone(),
-            Player::Nature => ds.bad.subtract(&ds.goal),
-        };
-        let mut acc = Accumulator::default();
-        for (k, layer) in &ds.layers {
-            let mut rest = layer.subtract(&done);
-            for m in ds.moves.iter().filter(|m| plays(m, player)) {
-                let Some(t) = target(game, m) else { continue };
-                let take = game.sys.pre(m, &game.win_below(t, *k), &ds.inv).intersect(&rest);
-                if !take.is_empty() {
-                    rest = rest.subtract(&take);
-                    acc.add(Action::Take(m.parts.clone()), take);
-                }
+/// The reacher's rules in `d`: a point of layer `k` takes a move into the layers
+/// `< k` of its target when it can, and waits otherwise.
+fn reacher_rules(game: &Game, d: usize, player: Player) -> Vec<Rule> {
+    let ds = &game.ds[d];
+    // Where the reacher has already won, nothing is left to do.
+    let done = match player {
+        Player::Controller => ds.goal.clone(),
+        Player::Nature => ds.bad.subtract(&ds.goal),
+    };
+    let mut acc = Accumulator::default();
+    for (k, layer) in &ds.layers {
+        let mut rest = layer.subtract(&done);
+        for m in ds.moves.iter().filter(|m| plays(m, player)) {
+            let Some(t) = target(game, m) else { continue };
+            let take = game.sys.pre(m, &game.win_below(t, *k), &ds.inv).intersect(&rest);
+            if !take.is_empty() {
+                rest = rest.subtract(&take);
+                acc.add(Action::Take(m.parts.clone()), take);
             }
-            acc.add(Action::Wait, rest);
         }
-        if !acc.rules.is_empty() {
-            states.push(StateRules { disc: ds.disc.clone(), rules: acc.finish() });
-        }
-        let _ = d;
+        acc.add(Action::Wait, rest);
     }
-    Strategy { player, states }
+    acc.finish()
 }
 
-fn opponent_strategy(game: &Game, player: Player) -> Strategy {
+/// The opponent's rules in `d`: stay out of the reacher's set.
+fn opponent_rules(game: &Game, d: usize, player: Player) -> Vec<Rule> {
     let reacher = match player {
         Player::Controller => Player::Nature,
         Player::Nature => Player::Controller,
     };
-    let mut states = Vec::new();
-    for (d, ds) in game.ds.iter().enumerate() {
-        let reached = game.reached(d);
-        let mut safe = reached.subtract(&ds.win);
-        if player == Player::Controller {
-            safe = safe.subtract(&ds.goal);
-        }
-        if safe.is_empty() {
-            continue;
-        }
-        // What the reacher could use: its set here and its moves into its sets.
-        let mut lure = ds.win.clone();
-        for m in ds.moves.iter().filter(|m| plays(m, reacher)) {
-            if let Some(t) = target(game, m) {
-                lure.union(&game.sys.pre(m, &game.ds[t].win, &ds.inv));
-            }
-        }
-        lure.down();
-        let mut danger = join(lure, &game.boundary(d)).intersect(&safe);
-        let mut acc = Accumulator::default();
-        for m in ds.moves.iter().filter(|m| plays(m, player)) {
-            let Some(t) = target(game, m) else { continue };
-            let inv_t = Federation::from_dbm(game.sys.invariant_zone(&m.target));
-            let stay = inv_t.subtract(&game.ds[t].win);
-            let take = game.sys.pre(m, &stay, &ds.inv).intersect(&danger);
-            if !take.is_empty() {
-                danger = danger.subtract(&take);
-                safe = safe.subtract(&take);
-                acc.add(Action::Take(m.parts.clone()), take);
-            }
-        }
-        acc.add(Action::Wait, safe);
-        states.push(StateRules { disc: ds.disc.clone(), rules: acc.finish() });
+    let ds = &game.ds[d];
+    let reached = game.reached(d);
+    let mut safe = reached.subtract(&ds.win);
+    if player == Player::Controller {
+        safe = safe.subtract(&ds.goal);
     }
-    Strategy { player, states }
+    if safe.is_empty() {
+        return Vec::new();
+    }
+    // What the reacher could use: its set here and its moves into its sets.
+    let mut lure = ds.win.clone();
+    for m in ds.moves.iter().filter(|m| plays(m, reacher)) {
+        if let Some(t) = target(game, m) {
+            lure.union(&game.sys.pre(m, &game.ds[t].win, &ds.inv));
+        }
+    }
+    lure.down();
+    let mut danger = join(lure, &game.boundary(d)).intersect(&safe);
+    let mut acc = Accumulator::default();
+    for m in ds.moves.iter().filter(|m| plays(m, player)) {
+        let Some(t) = target(game, m) else { continue };
+        let inv_t = Federation::from_dbm(game.sys.invariant_zone(&m.target));
+        let stay = inv_t.subtract(&game.ds[t].win);
+        let take = game.sys.pre(m, &stay, &ds.inv).intersect(&danger);
+        if !take.is_empty() {
+            danger = danger.subtract(&take);
+            safe = safe.subtract(&take);
+            acc.add(Action::Take(m.parts.clone()), take);
+        }
+    }
+    acc.add(Action::Wait, safe);
+    acc.finish()
 }
 
 /// Gathers disjoint zones by action, in first-seen order.
