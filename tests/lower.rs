@@ -409,3 +409,157 @@ fn platinum_value_names_with_parameters_resolve() {
     let res = res.unwrap_or_else(|| panic!("{diags:?}"));
     assert!(res.token_value.iter().all(Option::is_some), "{:?}", res.token_value);
 }
+
+/// A two-timeline domain for the release of the last token: `Arm.arm` (nature's
+/// `Move` [2, 4], the controller's `Rest` with the given minimal duration) and
+/// `Clock.tick`, whose one token lasts until the horizon.
+fn release_domain(rest_lb: i64) -> tgac::ir::Domain {
+    tgac::ir::Domain {
+        name: "Release".into(),
+        origin_time: 0,
+        horizon: 10,
+        state_vars: vec![
+            sv(
+                "Arm",
+                "arm",
+                false,
+                &[
+                    V("Move", iv(2, Some(4)), false, &["Rest"]),
+                    V("Rest", iv(rest_lb, INF), true, &["Move"]),
+                ],
+            ),
+            sv("Clock", "tick", false, &[V("Idle", iv(0, INF), true, &[])]),
+        ],
+        syncs: Vec::new(),
+        origin: o("Release"),
+    }
+}
+
+fn release_plan(arm: Vec<tgac::ir::Token>) -> tgac::ir::Plan {
+    tgac::ir::Plan {
+        name: "release".into(),
+        domain: "Release".into(),
+        horizon: 10,
+        timelines: vec![
+            timeline("Arm.arm", false, arm),
+            timeline(
+                "Clock.tick",
+                false,
+                vec![tok("i", "Idle", iv(10, Some(10)), iv(10, Some(10)), None)],
+            ),
+        ],
+        relations: Vec::new(),
+        origin: o("release"),
+    }
+}
+
+/// The last token of a timeline ends into the StateVar's `released` location (no
+/// invariant): a nature's value ending before the horizon does not block time (it
+/// did, through `c <= ub` of the value, and the controller lost), and the domain's
+/// minimal duration of the last value is a guard of its end.
+#[test]
+fn last_token_releases_its_state_variable() {
+    use tgac::solver::game::Verdict::{self, *};
+    // nature's Move ending in `end`, lasting [2, 4] (the domain's) or less
+    let m = |end: (i64, Option<i64>), u| tok("m", "Move", iv(end.0, end.1), iv(2, end.1), u);
+    let r = |id: &str, end: i64| tok(id, "Rest", iv(end, Some(end)), iv(0, INF), None);
+    let cases: Vec<(&str, i64, Vec<tgac::ir::Token>, Verdict)> = vec![
+        (
+            "nature's last token before the horizon",
+            0,
+            vec![m((2, Some(4)), Some(false))],
+            Controllable,
+        ),
+        (
+            "nature's last token, plan tighter than the domain",
+            0,
+            vec![m((2, Some(3)), Some(false))],
+            NotControllable,
+        ),
+        (
+            "after a controller's token",
+            0,
+            vec![r("r0", 3), m((5, Some(7)), Some(false))],
+            Controllable,
+        ),
+        ("controller's last token within its minimal duration", 3, vec![r("r0", 3)], Controllable),
+        (
+            "controller's last token shorter than its minimal duration",
+            3,
+            vec![r("r0", 2)],
+            NotControllable,
+        ),
+    ];
+    for (what, rest_lb, arm, expected) in cases {
+        let d = release_domain(rest_lb);
+        let net = paper(&d, &release_plan(arm));
+        assert_eq!(verdict(&net), expected, "{what}");
+    }
+    // the structure: the last end sends `release_Arm_arm`, the StateVar leaves Move for
+    // `released` (no invariant) with the domain's guard, as nature's edge
+    let net = paper(&release_domain(0), &release_plan(vec![m((2, Some(4)), Some(false))]));
+    let chan = net.channels.iter().position(|c| c.name == "release_Arm_arm").expect("channel");
+    let plan = &net.automata[net.find_automaton("Plan_Arm_arm").unwrap()];
+    let goal = plan.find_location("goal").unwrap();
+    assert!(
+        plan.edges
+            .iter()
+            .filter(|e| e.target == goal)
+            .all(|e| e.sync.is_some_and(|s| s.channel == chan && s.dir == SyncDir::Send))
+    );
+    let sv = &net.automata[net.find_automaton("SV_Arm_arm").unwrap()];
+    let released = sv.find_location("released").expect("released location");
+    assert!(sv.locations[released].invariant.is_empty());
+    let into: Vec<&Edge> = sv.edges.iter().filter(|e| e.target == released).collect();
+    assert_eq!(into.len(), 1);
+    assert_eq!(into[0].source, sv.find_location("Move").unwrap());
+    assert!(!into[0].controllable);
+    assert!(into[0].guard.clocks.iter().any(|c| c.rel == Rel::Ge && c.constant == 2));
+}
+
+/// The GOAC plan's lost play in small: the domain asks `Arm.Move DURING
+/// Window.Visible`; the plan's last Arm token is a Move inside the window, and the
+/// window closes later. Once the last token ends the state variable is released, so
+/// the Observer's check of the synchronization does not fire when the window closes
+/// (it did: the StateVar stayed in Move for ever).
+#[test]
+fn a_released_trigger_is_not_checked_against_its_synchronization() {
+    use tgac::ir::{SyncBody, SyncTarget, Synchronization};
+    let mut d = release_domain(0);
+    // the controller's Move: no invariant, so only the synchronization can fail it
+    d.state_vars[0].values[0].controllable = true;
+    d.state_vars.push(sv(
+        "Window",
+        "window",
+        true,
+        &[V("Visible", iv(1, INF), false, &["None"]), V("None", iv(1, INF), false, &["Visible"])],
+    ));
+    let body = SyncBody {
+        targets: vec![SyncTarget { var: "w".into(), sv: 2, value: 0, flag: None, origin: o("w") }],
+        relations: vec![during_rel()],
+        origin: o("body"),
+    };
+    d.syncs.push(Synchronization { sv: 0, value: 0, bodies: vec![body], origin: o("sync") });
+    let mut p = release_plan(vec![tok("m", "Move", iv(2, Some(4)), iv(2, Some(4)), None)]);
+    p.timelines.push(timeline(
+        "Window.window",
+        true,
+        vec![
+            tok("v", "Visible", iv(5, Some(5)), iv(5, Some(5)), None),
+            tok("n", "None", iv(10, Some(10)), iv(5, Some(5)), None),
+        ],
+    ));
+    let (net, diags) = lower::lower(Some(&d), &p, &Options::default());
+    assert!(!tgac::diagnostic::has_errors(&diags), "{diags:#?}");
+    assert_eq!(verdict(&net.expect("a network")), tgac::solver::game::Verdict::Controllable);
+}
+
+/// The trigger (token 0) DURING target 1, with lower bounds 0.
+fn during_rel() -> tgac::ir::Relation {
+    rel(
+        "DURING",
+        0,
+        Some(1),
+        vec![pc(Start(1), Start(0), iv(0, None)), pc(End(0), End(1), iv(0, None))],
+    )
+}

@@ -68,6 +68,9 @@ struct Lowering<'a> {
     tls: Vec<Timeline>,
     sv_value_var: BTreeMap<usize, VarId>,
     go: BTreeMap<(usize, usize), ChanId>,
+    /// Per state variable: the channel on which the last token of its timeline ends
+    /// and the state variable is released.
+    release: BTreeMap<usize, ChanId>,
     violation: Option<ChanId>,
     lower_bounds: Vec<LowerBound>,
     deadlines: Vec<Deadline>,
@@ -138,6 +141,7 @@ impl<'a> Lowering<'a> {
             tls: Vec::new(),
             sv_value_var: BTreeMap::new(),
             go: BTreeMap::new(),
+            release: BTreeMap::new(),
             violation: None,
             lower_bounds: Vec::new(),
             deadlines: Vec::new(),
@@ -244,7 +248,8 @@ impl<'a> Lowering<'a> {
                 let sv = self.sv(tl);
                 let v = self.net.add_var(
                     format!("val_{}", ident(&sv.qualified_name())),
-                    VarKind::Int { min: 0, max: sv.values.len().saturating_sub(1) as i64 },
+                    // one more than the values: `released` (see `Lowering::released`)
+                    VarKind::Int { min: 0, max: sv.values.len() as i64 },
                     self.value_of(tl, 0) as i64,
                     Origin::generated(format!("current value of {}", sv.qualified_name())),
                 );
@@ -540,7 +545,8 @@ impl<'a> Lowering<'a> {
         if !self.stutters(tl, k) {
             let a = self.value_of(tl, k);
             let dom = self.sv(tl).values[a].duration;
-            if k + 1 < n && !self.stutters(tl, k + 1) {
+            // the value changes at its end, or the state variable is released there
+            if k + 1 == n || !self.stutters(tl, k + 1) {
                 lb = lb.max(dom.lb);
             }
             if !self.sv_value_controllable(tl, a)
@@ -585,7 +591,9 @@ impl<'a> Lowering<'a> {
                 }
             }
             let value_changes = k + 1 < n && !self.stutters(tl, k + 1);
-            if !controllable && value_changes {
+            // the last token's end releases the state variable: it leaves its value
+            let sv_moves = value_changes || k + 1 == n;
+            if !controllable && sv_moves {
                 // nature's own bound, also on the violating edges that skip the StateVar
                 let dom = self.sv(tl).values[self.value_of(tl, k)].duration;
                 let sc = t.sv_clock;
@@ -621,6 +629,9 @@ impl<'a> Lowering<'a> {
             if value_changes {
                 good.sync =
                     Some(SyncLabel { channel: self.go_channel(tl, k + 1), dir: SyncDir::Send });
+            } else if k + 1 == n {
+                good.sync =
+                    Some(SyncLabel { channel: self.release_channel(tl), dir: SyncDir::Send });
             }
             for (d, c, _) in &conds {
                 if let Some(d) = d {
@@ -717,6 +728,29 @@ impl<'a> Lowering<'a> {
         c
     }
 
+    fn release_channel(&mut self, tl: usize) -> ChanId {
+        let sv_id = self.res.timeline_sv[tl];
+        if let Some(&c) = self.release.get(&sv_id) {
+            return c;
+        }
+        let sv = self.sv(tl);
+        let c = self.net.add_channel(
+            format!("release_{}", ident(&sv.qualified_name())),
+            false,
+            Origin::generated(format!(
+                "the last token of {} ends: the plan no longer holds its value",
+                sv.qualified_name()
+            )),
+        );
+        self.release.insert(sv_id, c);
+        c
+    }
+
+    /// The code of `val_<sv>` once the state variable is released (one past its values).
+    fn released(&self, sv_id: usize) -> i64 {
+        self.domain.state_vars[sv_id].values.len() as i64
+    }
+
     fn state_vars(&mut self) {
         for tl in 0..self.plan.timelines.len() {
             if self.plan.timelines[tl].tokens.is_empty() {
@@ -741,6 +775,33 @@ impl<'a> Lowering<'a> {
                 aut.add_location(ident(&v.name), inv.unwrap_or_default(), v.origin.clone());
             }
             aut.initial = self.value_of(tl, 0);
+            // after the last token the timeline is no longer planned: the state variable
+            // leaves the last value (its duration respected, as on the other edges out of
+            // it) for a location without invariant, so time is not blocked afterwards
+            let mut name = "released".to_string();
+            while sv.values.iter().any(|v| ident(&v.name) == name) {
+                name.push('_');
+            }
+            let released = aut.add_location(
+                name,
+                Vec::new(),
+                Origin::generated(format!("{} no longer planned", sv.qualified_name())),
+            );
+            if let Some(&ch) = self.release.get(&sv_id) {
+                let n = self.plan.timelines[tl].tokens.len();
+                let a = self.value_of(tl, n - 1);
+                let v = &sv.values[a];
+                let mut e = Edge::new(
+                    a,
+                    released,
+                    self.sv_value_controllable(tl, a),
+                    Origin { span: v.origin.span, what: format!("{} → released", v.name) },
+                );
+                push_lb(&mut e.guard, clock, v.duration.lb);
+                e.sync = Some(SyncLabel { channel: ch, dir: SyncDir::Receive });
+                e.updates.push((var, Expr::Int(self.released(sv_id))));
+                aut.edges.push(e);
+            }
             for (a, v) in sv.values.iter().enumerate() {
                 let controllable = self.sv_value_controllable(tl, a);
                 for &b in &v.successors {
@@ -824,13 +885,8 @@ impl<'a> Lowering<'a> {
                     Origin { span: v.origin.span, what: format!("maximal duration of {}", v.name) },
                 );
                 e.guard.clocks.push(ClockAtom::new(self.tls[tl].sv_clock, Rel::Gt, u));
+                // the last token too: its end releases the state variable (`val` changes)
                 e.guard.and_data(Expr::var_cmp(var, BinOp::Eq, a as i64));
-                // the last token holds its value past the plan's end: no deadline then
-                e.guard.and_data(Expr::var_cmp(
-                    self.tls[tl].step,
-                    BinOp::Lt,
-                    self.plan.timelines[tl].tokens.len() as i64 - 1,
-                ));
                 edges.push(e);
             }
         }
@@ -917,11 +973,11 @@ impl<'a> Lowering<'a> {
                     if !e.guard.clocks.contains(&c) {
                         e.guard.clocks.push(c);
                     }
-                    e.guard.and_data(Expr::var_cmp(
-                        self.sv_value_var[&self.res.timeline_sv[tl]],
-                        BinOp::Ne,
-                        value as i64,
-                    ));
+                    let (sv, var) =
+                        (self.res.timeline_sv[tl], self.sv_value_var[&self.res.timeline_sv[tl]]);
+                    e.guard.and_data(Expr::var_cmp(var, BinOp::Ne, value as i64));
+                    // a released target is no longer planned: nothing to check against
+                    e.guard.and_data(Expr::var_cmp(var, BinOp::Ne, self.released(sv)));
                 }
                 edges.push(e);
             }
