@@ -517,6 +517,92 @@ fn last_token_releases_its_state_variable() {
     assert!(into[0].guard.clocks.iter().any(|c| c.rel == Rel::Ge && c.constant == 2));
 }
 
+/// `--uncontrollable` names a value everywhere (`Go`) or on one state variable,
+/// qualified by its component, its timeline or both (`A.Go`, `a.Go`, `A.a.Go`);
+/// names that match no value are E0512.
+#[test]
+fn uncontrollable_names_may_be_qualified() {
+    let go = |c: &str, t: &str| {
+        sv(
+            c,
+            t,
+            false,
+            &[V("Go", iv(1, Some(3)), true, &["Stop"]), V("Stop", iv(1, INF), true, &["Go"])],
+        )
+    };
+    let d = tgac::ir::Domain {
+        name: "Two".into(),
+        origin_time: 0,
+        horizon: 20,
+        state_vars: vec![go("A", "a"), go("B", "b")],
+        syncs: Vec::new(),
+        origin: o("Two"),
+    };
+    let tl = |name: &str| {
+        timeline(
+            name,
+            false,
+            vec![
+                tok("g", "Go", iv(1, Some(3)), iv(1, Some(3)), None),
+                tok("s", "Stop", iv(20, Some(20)), iv(1, INF), None),
+            ],
+        )
+    };
+    let p = tgac::ir::Plan {
+        name: "two".into(),
+        domain: "Two".into(),
+        horizon: 20,
+        timelines: vec![tl("A.a"), tl("B.b")],
+        relations: Vec::new(),
+        origin: o("two"),
+    };
+    // entries → controllability of (A's Go, B's Go), or None for E0512
+    type Case = (&'static [&'static str], Option<(bool, bool)>);
+    let cases: [Case; 10] = [
+        (&[], Some((true, true))),
+        (&["Go"], Some((false, false))),
+        (&["A.Go"], Some((false, true))),
+        (&["a.Go"], Some((false, true))),
+        (&["A.a.Go"], Some((false, true))),
+        (&["B.Go", "A.Go"], Some((false, false))),
+        (&["b.Go"], Some((true, false))),
+        (&["C.Go"], None),
+        (&["A.Nope"], None),
+        (&["A.b.Go"], None),
+    ];
+    for (entries, expected) in cases {
+        let opts = Options {
+            uncontrollable: entries.iter().map(|s| s.to_string()).collect(),
+            ..Options::default()
+        };
+        let (res, diags) = lower::resolve(&d, &p, &opts);
+        match expected {
+            Some((a, b)) => {
+                let res = res.unwrap_or_else(|| panic!("{entries:?}: {diags:?}"));
+                assert_eq!(res.token_controllable, vec![a, true, b, true], "{entries:?}");
+            }
+            None => {
+                assert!(res.is_none(), "{entries:?}");
+                let e = diags.iter().find(|x| x.code == "E0512");
+                let e = e.unwrap_or_else(|| panic!("{entries:?}: {diags:?}"));
+                if entries == ["C.Go"] {
+                    // the qualified names that would have matched
+                    assert_eq!(e.help.as_deref(), Some("the domain has A.Go, B.Go"));
+                }
+            }
+        }
+    }
+    // the plan2tiga encoding without a domain reads qualified entries by timeline name
+    let opts = Options { encoding: Encoding::Plan2tiga, uncontrollable: vec!["A.a.Go".into()] };
+    let (net, _) = lower::lower(None, &p, &opts);
+    let net = net.expect("a network");
+    let ctl = |name: &str| {
+        let a = &net.automata[net.find_automaton(name).unwrap()];
+        a.edges.iter().any(|e| !e.controllable)
+    };
+    assert!(ctl("A_a") && !ctl("B_b"));
+}
+
 /// The GOAC plan's lost play in small: the domain asks `Arm.Move DURING
 /// Window.Visible`; the plan's last Arm token is a Move inside the window, and the
 /// window closes later. Once the last token ends the state variable is released, so

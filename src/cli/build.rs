@@ -41,8 +41,10 @@ pub struct LowerArgs {
     /// Which encoding.
     #[arg(long, value_enum, default_value_t = EncodingArg::Paper)]
     pub encoding: EncodingArg,
-    /// Value names whose ends nature decides (for domains that tag nothing, such as
-    /// the GOAC corpus domains: `GoingTo,MovingTo,TakingPicture,Communicating`).
+    /// Values whose ends nature decides (for domains that tag nothing, such as the
+    /// GOAC corpus domains: `GoingTo,MovingTo,Camera.TakingPicture,Communicating`). A
+    /// plain name means that value of every state variable; `Comp.Value` (component
+    /// or timeline, or `Comp.timeline.Value`) that of one state variable only.
     #[arg(long, value_delimiter = ',')]
     pub uncontrollable: Vec<String>,
 }

@@ -341,8 +341,11 @@ pub const CODES: &[CodeInfo] = &[
     CodeInfo {
         code: "E0512",
         title: "unknown value name in --uncontrollable",
-        explanation: "`--uncontrollable` lists value names whose ends nature decides; a name \
-                      given there is not a value of any state variable of the domain.",
+        explanation: "`--uncontrollable` lists values whose ends nature decides, by name \
+                      (`TakingPicture`: that value of every state variable) or qualified by \
+                      the component, the timeline or both (`Camera.TakingPicture`, \
+                      `Camera.camera.TakingPicture`: that value of that state variable only); \
+                      a name given there names no value of the domain's state variables.",
     },
     CodeInfo {
         code: "E0513",

@@ -30,7 +30,10 @@ pub enum Encoding {
 #[derive(Clone, Debug, Default)]
 pub struct Options {
     pub encoding: Encoding,
-    /// Value names whose ends nature decides, in addition to the domain's `<u>` tags.
+    /// Values whose ends nature decides, in addition to the domain's `<u>` tags: a
+    /// plain value name (`TakingPicture`: that value of every state variable) or one
+    /// qualified by the component, the timeline or both (`Camera.TakingPicture`,
+    /// `camera.TakingPicture`, `Camera.camera.TakingPicture`).
     pub uncontrollable: Vec<String>,
 }
 
@@ -69,7 +72,19 @@ pub struct Resolution {
 pub fn value_controllable(domain: &Domain, sv: SvId, value: ValueId, opts: &Options) -> bool {
     let s = &domain.state_vars[sv];
     let v = &s.values[value];
-    v.controllable && !s.external && !opts.uncontrollable.contains(&v.name)
+    v.controllable && !s.external && !opts.uncontrollable.iter().any(|u| names_value(u, s, &v.name))
+}
+
+/// Does the `--uncontrollable` entry `entry` name value `value` of `sv`? A plain name
+/// names the value of every state variable; `X.value` only that of the state variable
+/// whose component or timeline is `X` (or whose qualified name `component.timeline` is).
+pub fn names_value(entry: &str, sv: &crate::ir::StateVar, value: &str) -> bool {
+    match entry.rsplit_once('.') {
+        None => entry == value,
+        Some((x, v)) => {
+            v == value && (x == sv.component || x == sv.timeline || x == sv.qualified_name())
+        }
+    }
 }
 
 /// Resolves timelines, values and controllability. A token is the controller's when
@@ -83,11 +98,25 @@ pub fn resolve(
 ) -> (Option<Resolution>, Vec<Diagnostic>) {
     let mut diags = Vec::new();
     for u in &opts.uncontrollable {
-        if !domain.state_vars.iter().any(|s| s.find_value(u).is_some()) {
-            diags.push(Diagnostic::error(
-                "E0512",
-                format!("`--uncontrollable {u}`: no state variable has a value `{u}`"),
-            ));
+        let named = |s: &crate::ir::StateVar| s.values.iter().any(|v| names_value(u, s, &v.name));
+        if !domain.state_vars.iter().any(named) {
+            let msg = match u.rsplit_once('.') {
+                None => format!("`--uncontrollable {u}`: no state variable has a value `{u}`"),
+                Some((x, v)) => format!(
+                    "`--uncontrollable {u}`: no state variable `{x}` (component, timeline or `component.timeline`) has a value `{v}`"
+                ),
+            };
+            let mut d = Diagnostic::error("E0512", msg);
+            let values: Vec<String> = domain
+                .state_vars
+                .iter()
+                .flat_map(|s| s.values.iter().map(move |v| format!("{}.{}", s.component, v.name)))
+                .filter(|q| q.ends_with(&format!(".{}", u.rsplit('.').next().unwrap_or(u))))
+                .collect();
+            if !values.is_empty() {
+                d = d.help(format!("the domain has {}", values.join(", ")));
+            }
+            diags.push(d);
         }
     }
     let mut res = Resolution {

@@ -155,7 +155,14 @@ fn domain_controllable(
 ) -> bool {
     let tok = plan.tokens().nth(g).map(|(_, t)| t);
     let Some(d) = domain else {
-        return tok.is_none_or(|t| !opts.uncontrollable.contains(&t.value));
+        // no domain: a qualified entry names the value on the timeline of that name
+        let tl_name = &plan.timelines[tl].name;
+        return tok.is_none_or(|t| {
+            !opts.uncontrollable.iter().any(|u| match u.rsplit_once('.') {
+                None => *u == t.value,
+                Some((x, v)) => x == tl_name && v == t.value,
+            })
+        });
     };
     let Some(sv) = d.find_sv(&plan.timelines[tl].name) else { return true };
     match tok.and_then(|t| d.state_vars[sv].find_value(&t.value)) {
