@@ -92,11 +92,41 @@ fn grid() {
     }
 }
 
+/// `TGAC_CORPUS=../shared/corpus cargo bench --bench solve -- goac`: the consistent
+/// GOAC corpus plan, lowered against `controll2_20flex` (as planned, and with the
+/// paper's uncontrollable activities), decided by the backward algorithm.
+fn goac(c: &mut Criterion) {
+    let Some(dir) = std::env::var_os("TGAC_CORPUS") else { return };
+    let dir = std::path::PathBuf::from(dir).join("platinum");
+    let (domain, plan) = builders::load(
+        &dir.join("goac/dom/GOAC-Domain-PM3-controll2_20flex.ddl"),
+        &dir.join("plans/goac/20160524_180149_goac-2g-1wind_p.plan"),
+    )
+    .expect("the GOAC plan checks");
+    let mut g = c.benchmark_group("goac");
+    g.sample_size(10);
+    for (name, unc) in [("as-planned", ""), ("paper-uncontrollable", PAPER_UNCONTROLLABLE)] {
+        let opts = tgac::ta::lower::Options {
+            uncontrollable: unc.split(',').filter(|u| !u.is_empty()).map(String::from).collect(),
+            ..Default::default()
+        };
+        let (net, _) = tgac::ta::lower::lower(Some(&domain), &plan, &opts);
+        let net = net.expect("the GOAC plan lowers");
+        g.bench_function(name, |b| b.iter(|| decide(&net, false)));
+    }
+    g.finish();
+}
+
+/// The paper's uncontrollable activities of the GOAC domain.
+const PAPER_UNCONTROLLABLE: &str = "GoingTo,MovingTo,Camera.TakingPicture,Communicating";
+
 fn main() {
     if std::env::var_os("TGAC_SOLVE_GRID").is_some() {
         grid();
         return;
     }
+    let mut c = Criterion::default().configure_from_args();
+    goac(&mut c);
     benches();
     Criterion::default().configure_from_args().final_summary();
 }

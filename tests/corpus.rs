@@ -112,10 +112,8 @@ fn plan_cases(corpus: &Path) -> Vec<Case> {
 /// The consistent GOAC plan solved as planned (only the visibility window is
 /// nature's) and with the paper's uncontrollable activities.
 fn solve_cases(name: &str, files: &[PathBuf]) -> Vec<Case> {
-    let runs: [(&[&str], &str); 2] = [
-        (&[], "controllable"),
-        (&["--uncontrollable", PAPER_UNCONTROLLABLE], "controllable"),
-    ];
+    let runs: [(&[&str], &str); 2] =
+        [(&[], "controllable"), (&["--uncontrollable", PAPER_UNCONTROLLABLE], "controllable")];
     runs.into_iter()
         .map(|(args, verdict)| Case {
             name: format!("{name} solve {}", args.join(" ")),
@@ -125,15 +123,28 @@ fn solve_cases(name: &str, files: &[PathBuf]) -> Vec<Case> {
         .collect()
 }
 
-/// `tgac solve` on a domain and a plan: the verdict of its JSON line.
+/// `tgac solve` on a domain and a plan: the verdict of its JSON line, and the
+/// evidence (the checked strategy or the counter-play) written.
 fn run_solve(case: &Case, args: &[&str], verdict: &str) -> Result<(), String> {
+    let evidence = std::env::temp_dir().join(format!(
+        "tgac-corpus-{}-{}.json",
+        std::process::id(),
+        args.len()
+    ));
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_tgac"))
         .arg("solve")
         .args(&case.files)
         .args(args)
         .args(["--max-states", MAX_STATES, "--format", "json", "--error-format", "json"])
+        .arg("--strategy")
+        .arg(&evidence)
         .output()
         .map_err(|e| e.to_string())?;
+    let written = std::fs::metadata(&evidence).is_ok_and(|m| m.len() > 0);
+    let _ = std::fs::remove_file(&evidence);
+    if !written {
+        return Err(format!("no evidence written: {}", String::from_utf8_lossy(&out.stderr)));
+    }
     let stdout = String::from_utf8_lossy(&out.stdout);
     let got: serde_json::Value = serde_json::from_str(stdout.trim())
         .map_err(|e| format!("{e}: {stdout}\n{}", String::from_utf8_lossy(&out.stderr)))?;

@@ -137,8 +137,10 @@ impl Loop<'_, '_> {
 
     fn expand(&mut self, n: usize) -> Result<(), Diagnostic> {
         let d = self.nodes[n].d;
-        // Runs stop at the goal.
-        let live = Federation::from_dbm(self.nodes[n].zone.clone()).subtract(&self.goal(d));
+        // Runs stop at the goal, and at a bad point (lost for the controller, won by
+        // nature, whatever follows: both fixpoints put it in `b` or `g` at once).
+        let stopped = join(self.goal(d), &self.bad(d));
+        let live = Federation::from_dbm(self.nodes[n].zone.clone()).subtract(&stopped);
         let mut succ = Vec::new();
         for mi in 0..self.discs[d].1.len() {
             let m = self.discs[d].1[mi].clone();
@@ -233,8 +235,9 @@ impl Loop<'_, '_> {
             }
         }
         let mut x = self.empty_sets();
+        let mut reduced = vec![0; self.discs.len()];
         let mut queued = vec![true; self.nodes.len()];
-        let mut work: std::collections::VecDeque<usize> = (0..self.nodes.len()).rev().collect();
+        let mut work: std::collections::VecDeque<usize> = self.successors_first().into();
         while let Some(n) = work.pop_front() {
             queued[n] = false;
             let d = self.nodes[n].d;
@@ -243,6 +246,10 @@ impl Loop<'_, '_> {
                 continue;
             }
             x[d].union(&w);
+            if x[d].len() > 2 * reduced[d] + 16 {
+                x[d].reduce();
+                reduced[d] = x[d].len();
+            }
             for &p in &preds[d] {
                 if !queued[p] {
                     queued[p] = true;
@@ -251,6 +258,43 @@ impl Loop<'_, '_> {
             }
         }
         x
+    }
+
+    /// The nodes ordered so that those of a discrete state come after those of its
+    /// successors wherever the loop's discrete graph allows (a depth-first post-order
+    /// of it): on an acyclic loop the first pass of the worklist is the fixpoint.
+    fn successors_first(&self) -> Vec<usize> {
+        let mut next: Vec<Vec<usize>> = vec![Vec::new(); self.discs.len()];
+        for node in &self.nodes {
+            next[node.d].extend(node.succ.iter().map(|&(_, t)| t));
+        }
+        let mut rank = vec![usize::MAX; self.discs.len()];
+        let mut seen = vec![false; self.discs.len()];
+        let mut count = 0;
+        for root in 0..self.discs.len() {
+            if seen[root] {
+                continue;
+            }
+            seen[root] = true;
+            let mut stack = vec![(root, 0usize)];
+            while let Some((d, k)) = stack.last_mut() {
+                let d = *d;
+                if let Some(&t) = next[d].get(*k) {
+                    *k += 1;
+                    if !seen[t] {
+                        seen[t] = true;
+                        stack.push((t, 0));
+                    }
+                } else {
+                    rank[d] = count;
+                    count += 1;
+                    stack.pop();
+                }
+            }
+        }
+        let mut order: Vec<usize> = (0..self.nodes.len()).rev().collect();
+        order.sort_by_key(|&n| rank[self.nodes[n].d]);
+        order
     }
 
     /// `pre(m, set) ∩ z`, empty without computing when `set` is.
