@@ -238,12 +238,7 @@ pub fn solve<'n>(
         },
         Algorithm::Auto => {
             let start = Instant::now();
-            if let Some(outcome) =
-                phase(opts, start, AUTO_FORWARD_BUDGET, |o| fresh()?.on_the_fly(o))?
-            {
-                return Ok(outcome);
-            }
-            match fresh()?.backward(&mut remaining(opts, start), Some(AUTO_DISCRETE_CAP))? {
+            match fresh()?.backward(opts, Some(AUTO_DISCRETE_CAP))? {
                 Backward::Solved(outcome) => Ok(outcome),
                 Backward::NotApplicable(_) => fresh()?.on_the_fly(&mut remaining(opts, start)),
             }
@@ -251,32 +246,8 @@ pub fn solve<'n>(
     }
 }
 
-/// `--algorithm auto` first tries the on-the-fly algorithm with this many symbolic
-/// states (small games are decided long before), then the backward one.
-pub const AUTO_FORWARD_BUDGET: usize = 10_000;
-
 /// `--algorithm auto` gives up the backward algorithm beyond this many discrete states.
 pub const AUTO_DISCRETE_CAP: usize = 250_000;
-
-/// Runs `solve` with at most `budget` symbolic states (or the user's smaller limit);
-/// `None` when the budget, not the user's limit, stopped it.
-fn phase<'n>(
-    opts: &mut Options,
-    start: Instant,
-    budget: usize,
-    solve: impl FnOnce(&mut Options) -> Result<Outcome<'n>, Diagnostic>,
-) -> Result<Option<Outcome<'n>>, Diagnostic> {
-    let user = opts.max_states;
-    if user.is_some_and(|n| n <= budget) {
-        return solve(opts).map(Some);
-    }
-    let mut limited = remaining(opts, start);
-    limited.max_states = Some(budget);
-    match solve(&mut limited)? {
-        Outcome::Unknown { limit: Limit::States(_), .. } => Ok(None),
-        outcome => Ok(Some(outcome)),
-    }
-}
 
 /// `opts` with the time left since `start` (the limits hold for the whole solve).
 fn remaining<'a, 'b>(opts: &'b mut Options<'a>, start: Instant) -> Options<'b> {
@@ -666,7 +637,8 @@ impl<'n> Game<'n> {
     fn stats(&self, start: Instant, waiting: usize, evaluations: usize) -> Stats {
         Stats {
             algorithm: self.algorithm,
-            states: self.syms.len(),
+            // (the backward algorithm gives unreached discrete states an empty zone)
+            states: self.syms.iter().filter(|s| !s.zone.is_empty()).count(),
             discrete_states: self.ds.len(),
             waiting,
             evaluations,

@@ -86,12 +86,17 @@ fn reachable_strategy(game: &Game, player: Player) -> Strategy {
     let mut queue = VecDeque::from([game.initial()]);
     let mut states = Vec::new();
     while let Some(d) = queue.pop_front() {
+        let reached = game.reached(d);
+        let ds = &game.ds[d];
+        // No play gets here, or every play here is over (won or lost).
+        if reached.is_empty() || reached.is_subset_of(&join(ds.goal.clone(), &ds.bad)) {
+            continue;
+        }
         let rules = if player == reacher {
             reacher_rules(game, d, player)
         } else {
             opponent_rules(game, d, player)
         };
-        let ds = &game.ds[d];
         for m in &ds.moves {
             let follows = !plays(m, player)
                 || rules.iter().any(|r| r.action == Action::Take(m.parts.clone()));

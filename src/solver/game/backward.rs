@@ -1,22 +1,28 @@
 //! The backward algorithm, for games whose discrete graph is acyclic (lowered plans:
 //! every move ends a token or breaks a requirement, so no discrete state comes back).
 //!
-//! The whole discrete graph is explored first, without clocks: from every discrete
-//! state, the moves enabled somewhere inside its invariant. When that graph has no
-//! cycle, the reacher's winning set of a discrete state depends only on the sets of
-//! its successors, so one evaluation per discrete state, successors first, decides
-//! the game exactly: the update of [`Game::update`] on the state's whole invariant
-//! zone (not a reachable zone), with no waiting list, no re-evaluation and no
-//! extrapolation. The forward algorithm's cost (zones per discrete state multiply
-//! with the interleavings of concurrent timelines) is gone; the price is that
-//! discrete states unreachable in time are evaluated too.
+//! 1. Forward, one zone per discrete state: the convex hull of everything that
+//!    reaches it (successor zones of its predecessors' hulls, delay-closed), grown
+//!    by a worklist until nothing changes. Each hull holds every point a play
+//!    reaches in its discrete state; no state is split into zones by the
+//!    interleavings of concurrent timelines, which is what makes the forward
+//!    zone graph of a plan explode.
+//! 2. The explored discrete graph is ordered successors first; a cycle ends the
+//!    algorithm (the caller falls back to the on-the-fly one).
+//! 3. Backward, one evaluation per discrete state, successors first: the update of
+//!    [`Game::update`] on the state's hull. In an acyclic graph a state's winning
+//!    set depends only on its successors' sets, and a move from the hull lands
+//!    inside the target's hull, where the target's set is exact: one pass is the
+//!    fixpoint, with no waiting list and no re-evaluation.
 //!
 //! The result is a [`Game`] like the on-the-fly one: one symbolic state per discrete
-//! state (its invariant zone), one layer per discrete state ranked after all its
-//! successors, so strategies and counter-plays are extracted the same way.
+//! state (its hull), one layer per discrete state ranked after all its successors,
+//! so strategies and counter-plays are extracted the same way. The hulls may hold
+//! points no play reaches; the sets are exact on them too.
 
-use super::{Algorithm, Diagnostic, Federation, Game, Instant, Outcome, Stats, check_limits};
+use super::{Algorithm, Dbm, Diagnostic, Federation, Game, Instant, Outcome, Stats, check_limits};
 use crate::solver::Options;
+use std::collections::VecDeque;
 use std::time::Duration;
 
 /// What the backward algorithm ended with.
@@ -35,23 +41,22 @@ impl<'n> Game<'n> {
     ) -> Result<Backward<'n>, Diagnostic> {
         self.algorithm = Algorithm::Backward;
         let start = Instant::now();
-        let d0 = self.sys.initial();
-        self.sys.initial_zone(&d0)?;
-        self.intern(d0)?;
         let mut clock = Ticker::new(start);
-        let mut next = 0;
-        while next < self.ds.len() {
+        let d0 = self.sys.initial();
+        let z0 = self.sys.initial_zone(&d0)?;
+        let d0 = self.intern_hull(d0)?;
+        self.syms[d0].zone = z0;
+        let mut work = VecDeque::from([d0]);
+        while let Some(d) = work.pop_front() {
             if cap.is_some_and(|c| self.ds.len() > c) {
-                return Ok(Backward::NotApplicable(format!(
-                    "it has more than {} states",
-                    self.ds.len() - 1
-                )));
+                let n = self.ds.len() - 1;
+                return Ok(Backward::NotApplicable(format!("it has more than {n} states")));
             }
-            if let Some(stats) = clock.tick(opts, &self, self.ds.len() - next, 0) {
-                return Ok(Backward::Solved(stats));
+            if let Some(stopped) = clock.tick(opts, &self, work.len(), 0) {
+                return Ok(Backward::Solved(stopped));
             }
-            self.explore_discrete(next)?;
-            next += 1;
+            self.syms[d].queued = false;
+            self.expand_hull(d, &mut work)?;
         }
         let order = match self.successors_first() {
             Ok(order) => order,
@@ -61,8 +66,8 @@ impl<'n> Game<'n> {
             }
         };
         for (done, &d) in order.iter().enumerate() {
-            if let Some(stats) = clock.tick(opts, &self, order.len() - done, done) {
-                return Ok(Backward::Solved(stats));
+            if let Some(stopped) = clock.tick(opts, &self, order.len() - done, done) {
+                return Ok(Backward::Solved(stopped));
             }
             self.evaluate(d);
         }
@@ -70,44 +75,58 @@ impl<'n> Game<'n> {
         Ok(Backward::Solved(self.decided(stats, true)))
     }
 
-    /// Gives discrete state `d` its symbolic state (the invariant zone, index `d`)
-    /// and the moves enabled somewhere in it, interning their targets.
-    fn explore_discrete(&mut self, d: usize) -> Result<(), Diagnostic> {
-        let zone = self.sys.invariant_zone(&self.ds[d].disc);
-        let s = self.add_sym(d, zone.clone());
-        debug_assert_eq!(s, d, "one symbolic state per discrete state, in order");
-        self.syms[s].expanded = true;
-        if zone.is_empty() || self.terminal(d, &zone) {
-            // Decided here whatever follows: its moves are never looked at.
-            self.ds[d].moves = Vec::new();
-            return Ok(());
+    /// The index of a discrete state, created with its symbolic state (same index,
+    /// empty hull) when new.
+    fn intern_hull(&mut self, disc: super::Discrete) -> Result<usize, Diagnostic> {
+        let known = self.ds.len();
+        let d = self.intern(disc)?;
+        if d == known {
+            let s = self.add_sym(d, Dbm::empty(self.sys.dim));
+            debug_assert_eq!(s, d, "one symbolic state per discrete state, in order");
+            self.syms[s].expanded = true;
         }
-        let dim = self.sys.dim;
-        let (mut ce, mut ue) = (Federation::empty(dim), Federation::empty(dim));
-        let (mut succ, mut enabled) = (Vec::new(), Vec::new());
-        for mi in 0..self.ds[d].moves.len() {
-            let m = &self.ds[d].moves[mi];
-            let inv_t = Federation::from_dbm(self.sys.invariant_zone(&m.target));
-            let en = self.sys.pre_within(m, &inv_t, &self.ds[d].inv, Some(&zone));
-            if en.is_empty() {
-                continue;
+        Ok(d)
+    }
+
+    /// The moves from `d`'s hull (its successors, recomputed), and the targets'
+    /// hulls grown by their successor zones; a target whose hull grew is queued.
+    /// A hull inside the goal, or inside the bad states outside the goal, is decided
+    /// whatever follows: it has no successors.
+    fn expand_hull(&mut self, d: usize, work: &mut VecDeque<usize>) -> Result<(), Diagnostic> {
+        let zone = self.syms[d].zone.clone();
+        let mut succ = Vec::new();
+        if !self.terminal(d, &zone) {
+            for mi in 0..self.ds[d].moves.len() {
+                let Some(z) = self.sys.post(&self.ds[d].moves[mi], &zone) else { continue };
+                let t = self.intern_hull(self.ds[d].moves[mi].target.clone())?;
+                succ.push((mi, t));
+                if self.grow_hull(t, z) && !self.syms[t].queued {
+                    self.syms[t].queued = true;
+                    work.push_back(t);
+                }
             }
-            if m.controllable {
-                ce.union(&en)
-            } else {
-                ue.union(&en)
-            }
-            let target = m.target.clone();
-            succ.push((mi, self.intern(target)?));
-            enabled.push(en);
         }
-        let sym = &mut self.syms[s];
+        let sym = &mut self.syms[d];
         sym.post = succ.iter().map(|&(_, t)| t).collect();
         sym.succ = succ;
-        sym.enabled = enabled;
-        sym.ctrl_enabled = ce;
-        sym.unc_enabled = ue;
         Ok(())
+    }
+
+    /// Adds `z` to `t`'s hull (delay-closed again); whether the hull grew.
+    fn grow_hull(&mut self, t: usize, z: Dbm) -> bool {
+        let hull = &self.syms[t].zone;
+        if z.is_subset_of(hull) {
+            return false;
+        }
+        let grown = if hull.is_empty() {
+            z
+        } else {
+            let mut h = hull.convex_hull(&z);
+            self.sys.delay(&self.ds[t].disc, &mut h);
+            h
+        };
+        self.syms[t].zone = grown;
+        true
     }
 
     /// The discrete states with every successor before its predecessors (a DFS
@@ -146,20 +165,51 @@ impl<'n> Game<'n> {
         Ok(order)
     }
 
-    /// The reacher's set of `d`, from the sets of its (already evaluated) successors.
-    /// What only the update needed (enabled sets, the predecessor cache) is dropped.
+    /// The reacher's set of `d` within its hull, from the sets of its (already
+    /// evaluated) successors. What only the update needs (enabled sets, the
+    /// predecessor cache) lives only as long as it.
     fn evaluate(&mut self, d: usize) {
+        if self.syms[d].zone.is_empty() {
+            return;
+        }
+        self.enable(d);
         let mut win = self.update(d);
         if win.len() > 1 {
             win.reduce();
         }
+        let dim = self.sys.dim;
         let sym = &mut self.syms[d];
         sym.cache.take();
         sym.enabled = Vec::new();
+        sym.ctrl_enabled = Federation::empty(dim);
+        sym.unc_enabled = Federation::empty(dim);
         self.rank += 1;
         let ds = &mut self.ds[d];
         ds.layers = vec![(self.rank, win.clone())];
         ds.win = win;
+    }
+
+    /// Where in `d`'s zone each of its moves is enabled.
+    fn enable(&mut self, d: usize) {
+        let dim = self.sys.dim;
+        let zone = &self.syms[d].zone;
+        let (mut ce, mut ue) = (Federation::empty(dim), Federation::empty(dim));
+        let mut enabled = Vec::with_capacity(self.syms[d].succ.len());
+        for &(mi, t) in &self.syms[d].succ {
+            let m = &self.ds[d].moves[mi];
+            let inv_t = Federation::from_dbm(self.sys.invariant_zone(&self.ds[t].disc));
+            let en = self.sys.pre_within(m, &inv_t, &self.ds[d].inv, Some(zone));
+            if m.controllable {
+                ce.union(&en)
+            } else {
+                ue.union(&en)
+            }
+            enabled.push(en);
+        }
+        let sym = &mut self.syms[d];
+        sym.enabled = enabled;
+        sym.ctrl_enabled = ce;
+        sym.unc_enabled = ue;
     }
 }
 
