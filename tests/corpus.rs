@@ -19,7 +19,7 @@ enum Check {
     /// `tgac check` (a plan alone) or `tgac build` (a domain and a plan): success, or
     /// exit 1 with the given diagnostic code.
     Cli(Expect),
-    /// `tgac solve DOMAIN PLAN ARGS --max-states N --format json` gives the verdict.
+    /// `tgac solve [DOMAIN] PLAN ARGS --max-states N --format json` gives the verdict.
     Solves { args: &'static [&'static str], verdict: &'static str },
 }
 
@@ -90,6 +90,14 @@ fn plan_cases(corpus: &Path) -> Vec<Case> {
     for p in files_in(&plans.join("examples"), "plan") {
         let name = file_name(&p);
         let expect = if name == "Errore.plan" { Expect::Fails("E0306") } else { Expect::Builds };
+        if matches!(expect, Expect::Builds) {
+            // With the translator's encoding, which needs no domain. (`nonDC` too: its
+            // requirements are guards of nature's edges there, and nature, forced by
+            // the invariant of `earth`, ends the window first.)
+            let args: &[&str] = &["--encoding", "plan2tiga"];
+            let check = Check::Solves { args, verdict: "controllable" };
+            cases.push(Case { name: format!("{name} solve"), files: vec![p.clone()], check });
+        }
         cases.push(Case { name, files: vec![p], check: Check::Cli(expect) });
     }
     let domain = corpus.join("platinum/goac/dom/GOAC-Domain-PM3-controll2_20flex.ddl");

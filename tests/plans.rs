@@ -882,3 +882,31 @@ mod robustness {
         }
     }
 }
+
+// ---------------------------------------------------------- a plan without its domain
+
+/// `tgac build PLAN` and `tgac solve PLAN` with the plan2tiga encoding lower a
+/// PLATINUm plan alone, as the plan2tiga translator does; the paper's encoding needs
+/// the domain (E0006).
+#[test]
+fn a_plan_alone_builds_and_solves_with_plan2tiga() {
+    let dir = std::env::temp_dir().join(format!("tgac-alone-{}", std::process::id()));
+    let plan = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/plans/ok_small.plan");
+    let (p, d) = (plan.display().to_string(), dir.display().to_string());
+    let out = tgac(&["build", &p, "--encoding", "plan2tiga", "--emit", "xta,q", "-o", &d]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let xta = std::fs::read_to_string(dir.join("ok_small.xta")).unwrap();
+    assert!(xta.contains("process pm()") && xta.contains("system"), "{xta}");
+    let out = tgac(&["solve", &p, "--encoding", "plan2tiga", "--format", "json"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["verdict"], "controllable", "{v}");
+    for cmd in ["build", "solve"] {
+        let out = tgac(
+            &["--error-format", "json", cmd, &p, "-o", &d][..if cmd == "build" { 6 } else { 4 }],
+        );
+        assert_eq!(out.status.code(), Some(1));
+        assert!(String::from_utf8_lossy(&out.stderr).contains("\"E0006\""), "{cmd}");
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -1,5 +1,6 @@
 //! `tgac build DOMAIN.ddl PLAN -o DIR`: lowers a plan over its domain to a network of
-//! timed game automata and writes it (`--emit xml,q,xta,dot,json`).
+//! timed game automata and writes it (`--emit xml,q,xta,dot,json`). `tgac build PLAN
+//! --encoding plan2tiga` lowers a plan alone, as the plan2tiga translator does.
 
 use super::Session;
 use crate::diagnostic::Diagnostic;
@@ -18,10 +19,10 @@ pub enum EncodingArg {
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
-    /// The domain (.ddl).
-    pub domain: PathBuf,
-    /// The plan: a tgac PLAN unit or a PLATINUm plan (recognised by content).
-    pub plan: PathBuf,
+    /// `DOMAIN.ddl PLAN`, or `PLAN` alone with `--encoding plan2tiga`. The plan is a
+    /// tgac PLAN unit or a PLATINUm plan (recognised by content).
+    #[arg(required = true, num_args = 1..=2, value_name = "[DOMAIN] PLAN")]
+    pub files: Vec<PathBuf>,
     /// Output directory (created if missing).
     #[arg(short, long, default_value = ".")]
     pub output: PathBuf,
@@ -77,13 +78,9 @@ pub fn run(args: Args, session: &mut Session) {
     if session.has_errors() {
         return;
     }
-    let Some((domain, plan)) = load_inputs(session, &args.domain, &args.plan) else { return };
-    let (net, diags) = lower::lower(Some(&domain), &plan, &args.lowering.options());
-    session.report(diags);
-    let Some(net) = net else { return };
-    if session.has_errors() {
+    let Some((net, plan)) = lower_files(session, &args.files, &args.lowering.options()) else {
         return;
-    }
+    };
     if let Err(e) = std::fs::create_dir_all(&args.output) {
         session.report([Diagnostic::error(
             "E0002",
@@ -91,11 +88,11 @@ pub fn run(args: Args, session: &mut Session) {
         )]);
         return;
     }
-    let name = output_name(&plan, &args.plan);
-    let inputs = [args.domain.clone(), args.plan.clone()];
+    let plan_path = args.files.last().expect("clap requires a plan");
+    let name = output_name(&plan.name, plan_path);
     for f in &formats {
         let path = args.output.join(format!("{name}.{}", f.extension()));
-        if let Err(d) = super::io::write_atomic(&path, f.write(&net).as_bytes(), &inputs) {
+        if let Err(d) = super::io::write_atomic(&path, f.write(&net).as_bytes(), &args.files) {
             session.report([d]);
         }
     }
@@ -104,10 +101,10 @@ pub fn run(args: Args, session: &mut Session) {
     }
 }
 
-/// `NAME` of the outputs: the plan's name, else the plan file's stem.
-fn output_name(plan: &Plan, path: &Path) -> String {
-    if !plan.name.is_empty() {
-        return plan.name.clone();
+/// `NAME` of the outputs: the plan's name (the network's), else the plan file's stem.
+fn output_name(plan: &str, path: &Path) -> String {
+    if !plan.is_empty() {
+        return plan.to_string();
     }
     path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| "plan".into())
 }
@@ -120,6 +117,54 @@ pub fn stats_line(net: &crate::ta::Network) -> String {
         "automata {} locations {} edges {} clocks {} variables {} channels {} xml_bytes {}",
         s.automata, s.locations, s.edges, s.clocks, s.variables, s.channels, bytes
     )
+}
+
+/// Reads `DOMAIN PLAN` (or `PLAN` alone) and lowers the plan; problems are reported
+/// into the session. A plan alone needs the plan2tiga encoding.
+pub(super) fn lower_files(
+    session: &mut Session,
+    files: &[PathBuf],
+    opts: &Options,
+) -> Option<(crate::ta::Network, Plan)> {
+    let (domain, plan) = match files {
+        [domain, plan] => {
+            let (d, p) = load_inputs(session, domain, plan)?;
+            (Some(d), p)
+        }
+        [plan] => (None, load_plan_alone(session, plan, opts)?),
+        _ => return None,
+    };
+    let (net, diags) = lower::lower(domain.as_ref(), &plan, opts);
+    session.report(diags);
+    if session.has_errors() { None } else { net.map(|n| (n, plan)) }
+}
+
+/// Reads and checks a plan given without its domain (structure and temporal network).
+fn load_plan_alone(session: &mut Session, path: &Path, opts: &Options) -> Option<Plan> {
+    if opts.encoding == Encoding::Paper {
+        session.report([Diagnostic::error(
+            "E0006",
+            format!("`{}` is given without a domain", path.display()),
+        )
+        .help(
+            "give the domain's .ddl file first, or use `--encoding plan2tiga`, which needs none",
+        )]);
+        return None;
+    }
+    let loaded = super::load::load(&[path.to_path_buf()], session);
+    if session.has_errors() {
+        return None;
+    }
+    match loaded.plans.as_slice() {
+        [p] => Some(p.plan.clone()),
+        _ => {
+            session.report([Diagnostic::error(
+                "E0005",
+                format!("`{}` holds no plan (or several)", path.display()),
+            )]);
+            None
+        }
+    }
 }
 
 /// Reads and checks the domain and the plan (see [`super::load`]): the plan must

@@ -17,7 +17,7 @@ use std::time::Duration;
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
-    /// `NET.json`, or `DOMAIN.ddl PLAN`.
+    /// `NET.json`, `DOMAIN.ddl PLAN`, or `PLAN` alone with `--encoding plan2tiga`.
     #[arg(required = true)]
     pub files: Vec<PathBuf>,
     /// Which query of the network to solve (1 = the first).
@@ -204,35 +204,34 @@ fn print_stats(s: &Stats, peak_kib: Option<u64>) {
 }
 
 /// The network to solve: `NET.json` read as written by `tgac build --emit json`,
-/// or `DOMAIN.ddl PLAN` checked and lowered with the paper's encoding. Problems
-/// are reported into the session.
+/// `DOMAIN.ddl PLAN` checked and lowered, or `PLAN` alone lowered with the plan2tiga
+/// encoding. Problems are reported into the session.
 pub fn load_network(
     files: &[PathBuf],
     lowering: &crate::ta::lower::Options,
     session: &mut Session,
 ) -> Option<Network> {
     match files {
-        [net] => {
-            let id = match super::io::read_source(&mut session.sources, net) {
+        [file] => {
+            let id = match super::io::read_source(&mut session.sources, file) {
                 Ok(id) => id,
                 Err(d) => {
                     session.report([d]);
                     return None;
                 }
             };
-            let read = crate::export::json::read_json(&session.sources.get(id).text);
+            let text = &session.sources.get(id).text;
+            if super::load::kind_of(text) != super::load::FileKind::Network {
+                return super::build::lower_files(session, files, lowering).map(|(n, _)| n);
+            }
+            let read = crate::export::json::read_json(text);
             read.map_err(|d| session.report([d])).ok()
         }
-        [domain, plan] => {
-            let (domain, plan) = super::build::load_inputs(session, domain, plan)?;
-            let (net, diags) = crate::ta::lower::lower(Some(&domain), &plan, lowering);
-            session.report(diags);
-            if session.has_errors() { None } else { net }
-        }
+        [_, _] => super::build::lower_files(session, files, lowering).map(|(n, _)| n),
         _ => {
             session.report([Diagnostic::error(
                 "E0609",
-                "`tgac solve` takes a network `NET.json`, or a domain and a plan",
+                "`tgac solve` takes a network `NET.json`, a domain and a plan, or a plan alone (plan2tiga)",
             )]);
             None
         }
