@@ -36,7 +36,8 @@ pub struct Args {
     /// Stop after this many seconds without a verdict.
     #[arg(long, value_name = "SECONDS")]
     pub timeout: Option<f64>,
-    /// Stop after this many symbolic states without a verdict.
+    /// Stop after this many symbolic states without a verdict (the backward
+    /// algorithm has one per discrete state).
     #[arg(long, value_name = "N")]
     pub max_states: Option<usize>,
     /// Stop when resident memory exceeds this many MiB (default: 90% of the
