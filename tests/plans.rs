@@ -908,5 +908,10 @@ fn a_plan_alone_builds_and_solves_with_plan2tiga() {
         assert_eq!(out.status.code(), Some(1));
         assert!(String::from_utf8_lossy(&out.stderr).contains("\"E0006\""), "{cmd}");
     }
+    // A domain alone is no plan: E0005.
+    let domain = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/rover/rover.ddl");
+    let out = tgac(&["--error-format", "json", "solve", &domain.display().to_string()]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("\"E0005\""));
     let _ = std::fs::remove_dir_all(&dir);
 }

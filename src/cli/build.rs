@@ -141,30 +141,31 @@ pub(super) fn lower_files(
 
 /// Reads and checks a plan given without its domain (structure and temporal network).
 fn load_plan_alone(session: &mut Session, path: &Path, opts: &Options) -> Option<Plan> {
+    let loaded = super::load::load(&[path.to_path_buf()], session);
+    if session.has_errors() {
+        return None;
+    }
+    let [p] = loaded.plans.as_slice() else {
+        session.report([Diagnostic::error(
+            "E0005",
+            format!("expected one plan, found {} in `{}`", loaded.plans.len(), path.display()),
+        )
+        .help(
+            "give a domain (.ddl) and a plan, or a PLATINUm plan alone with `--encoding plan2tiga`",
+        )]);
+        return None;
+    };
     if opts.encoding == Encoding::Paper {
         session.report([Diagnostic::error(
             "E0006",
-            format!("`{}` is given without a domain", path.display()),
+            format!("plan `{}` is given without a domain", path.display()),
         )
         .help(
             "give the domain's .ddl file first, or use `--encoding plan2tiga`, which needs none",
         )]);
         return None;
     }
-    let loaded = super::load::load(&[path.to_path_buf()], session);
-    if session.has_errors() {
-        return None;
-    }
-    match loaded.plans.as_slice() {
-        [p] => Some(p.plan.clone()),
-        _ => {
-            session.report([Diagnostic::error(
-                "E0005",
-                format!("`{}` holds no plan (or several)", path.display()),
-            )]);
-            None
-        }
-    }
+    Some(p.plan.clone())
 }
 
 /// Reads and checks the domain and the plan (see [`super::load`]): the plan must
