@@ -901,17 +901,19 @@ fn a_plan_alone_builds_and_solves_with_plan2tiga() {
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(v["verdict"], "controllable", "{v}");
-    for cmd in ["build", "solve"] {
-        let out = tgac(
-            &["--error-format", "json", cmd, &p, "-o", &d][..if cmd == "build" { 6 } else { 4 }],
-        );
-        assert_eq!(out.status.code(), Some(1));
-        assert!(String::from_utf8_lossy(&out.stderr).contains("\"E0006\""), "{cmd}");
-    }
-    // A domain alone is no plan: E0005.
+    // The paper's encoding needs the domain (E0006); a domain alone is no plan (E0005).
     let domain = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/rover/rover.ddl");
-    let out = tgac(&["--error-format", "json", "solve", &domain.display().to_string()]);
-    assert_eq!(out.status.code(), Some(1));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("\"E0005\""));
+    let domain = domain.display().to_string();
+    let refused: [(&[&str], &str); 3] = [
+        (&["build", &p, "-o", &d], "E0006"),
+        (&["solve", &p], "E0006"),
+        (&["solve", &domain], "E0005"),
+    ];
+    for (args, code) in refused {
+        let out = tgac(&[&["--error-format", "json"], args].concat());
+        assert_eq!(out.status.code(), Some(1), "{args:?}");
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert!(stderr.contains(&format!("\"{code}\"")), "{args:?}: {stderr}");
+    }
     let _ = std::fs::remove_dir_all(&dir);
 }
