@@ -111,16 +111,8 @@ impl Federation {
     /// Intersection.
     pub fn intersect(&self, other: &Federation) -> Federation {
         let mut out = Federation::empty(self.dim);
-        for a in &self.zones {
-            for b in &other.zones {
-                if !a.may_intersect(b) {
-                    continue;
-                }
-                let mut t = a.clone();
-                if t.intersect(b) {
-                    out.add(t);
-                }
-            }
+        for b in &other.zones {
+            self.intersect_dbm(b).into_zones().into_iter().for_each(|z| out.add(z));
         }
         out
     }
@@ -328,17 +320,6 @@ fn retain_flags<T>(v: &mut Vec<T>, keep: &[bool]) {
 
 /// The convex hull of `za` (with its minimal constraints `cs`) and `zb` if it is exactly
 /// their union: every piece of `hull \ za` lies inside `zb`.
-impl Dbm {
-    /// `self ∪ other` as one zone when that union is convex (their hull adds no point),
-    /// else `None`.
-    pub fn exact_union(&self, other: &Dbm) -> Option<Dbm> {
-        if !self.closure().may_intersect(&other.closure()) {
-            return None;
-        }
-        exact_hull(self, &self.constraints(), other)
-    }
-}
-
 fn exact_hull(za: &Dbm, cs: &[(usize, usize, Bound)], zb: &Dbm) -> Option<Dbm> {
     let hull = za.convex_hull(zb);
     let mut rest = hull.clone();
