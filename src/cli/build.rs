@@ -5,7 +5,6 @@
 use super::Session;
 use crate::diagnostic::Diagnostic;
 use crate::export::Format;
-use crate::ir::{Domain, Plan};
 use crate::ta::lower::{self, Encoding, Options};
 use std::path::{Path, PathBuf};
 
@@ -78,7 +77,11 @@ pub fn run(args: Args, session: &mut Session) {
     if session.has_errors() {
         return;
     }
-    let Some((net, plan)) = lower_files(session, &args.files, &args.lowering.options()) else {
+    let loaded = super::load::load(&args.files, session);
+    if session.has_errors() {
+        return;
+    }
+    let Some((net, plan)) = lower_loaded(session, &loaded, &args.lowering.options()) else {
         return;
     };
     if let Err(e) = std::fs::create_dir_all(&args.output) {
@@ -89,7 +92,7 @@ pub fn run(args: Args, session: &mut Session) {
         return;
     }
     let plan_path = args.files.last().expect("clap requires a plan");
-    let name = output_name(&plan.name, plan_path);
+    let name = output_name(&plan.plan.name, plan_path);
     for f in &formats {
         let path = args.output.join(format!("{name}.{}", f.extension()));
         if let Err(d) = super::io::write_atomic(&path, f.write(&net).as_bytes(), &args.files) {
@@ -119,71 +122,22 @@ pub fn stats_line(net: &crate::ta::Network) -> String {
     )
 }
 
-/// Reads `DOMAIN PLAN` (or `PLAN` alone) and lowers the plan; problems are reported
-/// into the session. A plan alone needs the plan2tiga encoding.
-pub(super) fn lower_files(
+/// Lowers the one plan of a run (see [`super::load::single_plan`]; a plan alone needs
+/// the plan2tiga encoding); problems are reported into the session.
+pub(super) fn lower_loaded<'a>(
     session: &mut Session,
-    files: &[PathBuf],
+    loaded: &'a super::load::Loaded,
     opts: &Options,
-) -> Option<(crate::ta::Network, Plan)> {
-    let (domain, plan) = match files {
-        [domain, plan] => {
-            let (d, p) = load_inputs(session, domain, plan)?;
-            (Some(d), p)
-        }
-        [plan] => (None, load_plan_alone(session, plan, opts)?),
-        _ => return None,
-    };
-    let (net, diags) = lower::lower(domain.as_ref(), &plan, opts);
-    session.report(diags);
-    if session.has_errors() { None } else { net.map(|n| (n, plan)) }
-}
-
-/// Reads and checks a plan given without its domain (structure and temporal network).
-fn load_plan_alone(session: &mut Session, path: &Path, opts: &Options) -> Option<Plan> {
-    let loaded = super::load::load(&[path.to_path_buf()], session);
-    if session.has_errors() {
-        return None;
-    }
-    let [p] = loaded.plans.as_slice() else {
-        session.report([Diagnostic::error(
-            "E0005",
-            format!("expected one plan, found {} in `{}`", loaded.plans.len(), path.display()),
-        )
-        .help(
-            "give a domain (.ddl) and a plan, or a PLATINUm plan alone with `--encoding plan2tiga`",
-        )]);
-        return None;
-    };
-    if opts.encoding == Encoding::Paper {
-        session.report([Diagnostic::error(
-            "E0006",
-            format!("plan `{}` is given without a domain", path.display()),
-        )
-        .help(
-            "give the domain's .ddl file first, or use `--encoding plan2tiga`, which needs none",
-        )]);
-        return None;
-    }
-    Some(p.plan.clone())
-}
-
-/// Reads and checks the domain and the plan (see [`super::load`]): the plan must
-/// resolve against the domain without errors.
-pub(super) fn load_inputs(
-    session: &mut Session,
-    domain: &Path,
-    plan: &Path,
-) -> Option<(Domain, Plan)> {
-    let loaded = super::load::load(&[domain.to_path_buf(), plan.to_path_buf()], session);
-    if session.has_errors() {
-        return None;
-    }
-    match super::load::single_plan(&loaded) {
-        Ok((domain, p)) => Some((domain.clone(), p.plan.clone())),
+) -> Option<(crate::ta::Network, &'a super::load::LoadedPlan)> {
+    let needs_domain = opts.encoding == Encoding::Paper;
+    let (domain, p) = match super::load::single_plan(loaded, needs_domain) {
+        Ok(found) => found,
         Err(d) => {
             session.report([d]);
-            None
+            return None;
         }
-    }
+    };
+    let (net, diags) = lower::lower(domain, &p.plan, opts);
+    session.report(diags);
+    if session.has_errors() { None } else { net.map(|n| (n, p)) }
 }

@@ -103,13 +103,8 @@ fn ta(args: &Args, session: &mut Session) {
     if session.has_errors() {
         return;
     }
-    let (domain, p) = match super::load::single_plan(&loaded) {
-        Ok(found) => found,
-        Err(d) => return session.report([d]),
-    };
-    let (net, diags) = crate::ta::lower::lower(Some(domain), &p.plan, &args.lowering.options());
-    session.report(diags);
-    if let Some(net) = net {
+    let opts = args.lowering.options();
+    if let Some((net, _)) = super::build::lower_loaded(session, &loaded, &opts) {
         print!("{}", crate::export::xta::write(&net));
     }
 }

@@ -154,20 +154,34 @@ fn ground_domain<'a>(
     loaded.domains[i].as_ref()
 }
 
-/// The one plan of a run, with its grounded domain, as `build` and `solve` need it.
-/// Reports a usage-style diagnostic when there is no plan, several, or no domain.
-pub fn single_plan(loaded: &Loaded) -> Result<(&ir::Domain, &LoadedPlan), Diagnostic> {
+/// The one plan of a run, with its grounded domain, as `build`, `solve` and `dump`
+/// need it. Without `needs_domain` (the plan2tiga encoding) a plan given with no
+/// domain at all has none; a domain that was given must serve the plan. Reports a
+/// usage-style diagnostic when there is no plan, several, or no usable domain.
+pub fn single_plan(
+    loaded: &Loaded,
+    needs_domain: bool,
+) -> Result<(Option<&ir::Domain>, &LoadedPlan), Diagnostic> {
     let [p] = loaded.plans.as_slice() else {
         return Err(Diagnostic::error(
             "E0005",
             format!("expected exactly one plan among the inputs, found {}", loaded.plans.len()),
         )
-        .help("give one domain (.ddl) and one plan (tgac PLAN unit or PLATINUm plan text)"));
+        .help(
+            "give one domain (.ddl) and one plan (tgac PLAN unit or PLATINUm plan text), or a \
+             PLATINUm plan alone with `--encoding plan2tiga`",
+        ));
     };
-    let domain = p.domain.and_then(|i| loaded.domains[i].as_ref()).ok_or_else(|| {
-        Diagnostic::error("E0006", format!("plan `{}` has no usable domain", p.plan.name))
+    let domain = p.domain.and_then(|i| loaded.domains[i].as_ref());
+    if domain.is_none() && (needs_domain || !loaded.hirs.is_empty()) {
+        let name =
+            if p.plan.name.is_empty() { String::new() } else { format!(" `{}`", p.plan.name) };
+        return Err(Diagnostic::error("E0006", format!("the plan{name} has no usable domain"))
             .at(p.plan.origin.span.unwrap_or_default(), "this plan")
-            .help("give the domain's .ddl file too; a PLATINUm plan uses the only domain given")
-    })?;
+            .help(
+                "give the domain's .ddl file too (a PLATINUm plan uses the only domain given), \
+                 or use `--encoding plan2tiga`, which needs none",
+            ));
+    }
     Ok((domain, p))
 }

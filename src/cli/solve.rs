@@ -212,31 +212,31 @@ pub fn load_network(
     lowering: &crate::ta::lower::Options,
     session: &mut Session,
 ) -> Option<Network> {
-    match files {
-        [file] => {
-            let id = match super::io::read_source(&mut session.sources, file) {
-                Ok(id) => id,
-                Err(d) => {
-                    session.report([d]);
-                    return None;
-                }
-            };
-            let text = &session.sources.get(id).text;
-            if super::load::kind_of(text) != super::load::FileKind::Network {
-                return super::build::lower_files(session, files, lowering).map(|(n, _)| n);
-            }
-            let read = crate::export::json::read_json(text);
-            read.map_err(|d| session.report([d])).ok()
-        }
-        [_, _] => super::build::lower_files(session, files, lowering).map(|(n, _)| n),
+    if !(1..=2).contains(&files.len()) {
+        session.report([unsupported()]);
+        return None;
+    }
+    let loaded = super::load::load(files, session);
+    if session.has_errors() {
+        return None;
+    }
+    match (loaded.networks.as_slice(), files.len()) {
+        ([], _) => super::build::lower_loaded(session, &loaded, lowering).map(|(net, _)| net),
+        ([net], 1) => crate::export::json::read_json(&session.sources.get(*net).text)
+            .map_err(|d| session.report([d]))
+            .ok(),
         _ => {
-            session.report([Diagnostic::error(
-                "E0609",
-                "`tgac solve` takes a network `NET.json`, a domain and a plan, or a plan alone (plan2tiga)",
-            )]);
+            session.report([unsupported()]);
             None
         }
     }
+}
+
+fn unsupported() -> Diagnostic {
+    Diagnostic::error(
+        "E0609",
+        "`tgac solve` takes a network `NET.json`, a domain and a plan, or a plan alone (plan2tiga)",
+    )
 }
 
 fn pick_query(net: &Network, n: usize) -> Result<&Query, Diagnostic> {
