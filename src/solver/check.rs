@@ -15,6 +15,7 @@
 //!   or a time-lock against the strategy; the initial state must not be in `L`.
 
 use super::game::{Game, Reacher, forcing};
+use super::order::StateGraph;
 use super::semantics::{Discrete, Move, System, join};
 use super::strategy::{Action, Strategy};
 use super::zone::{Dbm, Federation};
@@ -264,37 +265,13 @@ impl Loop<'_, '_> {
     /// successors wherever the loop's discrete graph allows (a depth-first post-order
     /// of it): on an acyclic loop the first pass of the worklist is the fixpoint.
     fn successors_first(&self) -> Vec<usize> {
-        let mut next: Vec<Vec<usize>> = vec![Vec::new(); self.discs.len()];
-        for node in &self.nodes {
-            next[node.d].extend(node.succ.iter().map(|&(_, t)| t));
-        }
-        let mut rank = vec![usize::MAX; self.discs.len()];
-        let mut seen = vec![false; self.discs.len()];
-        let mut count = 0;
-        for root in 0..self.discs.len() {
-            if seen[root] {
-                continue;
-            }
-            seen[root] = true;
-            let mut stack = vec![(root, 0usize)];
-            while let Some((d, k)) = stack.last_mut() {
-                let d = *d;
-                if let Some(&t) = next[d].get(*k) {
-                    *k += 1;
-                    if !seen[t] {
-                        seen[t] = true;
-                        stack.push((t, 0));
-                    }
-                } else {
-                    rank[d] = count;
-                    count += 1;
-                    stack.pop();
-                }
-            }
-        }
-        let mut order: Vec<usize> = (0..self.nodes.len()).rev().collect();
-        order.sort_by_key(|&n| rank[self.nodes[n].d]);
-        order
+        let edges = self.nodes.iter().flat_map(|n| n.succ.iter().map(move |&(_, t)| (n.d, t)));
+        let mut rank = vec![0; self.discs.len()];
+        let order = StateGraph::new(self.discs.len(), edges).successors_first();
+        order.iter().enumerate().for_each(|(k, &d)| rank[d] = k);
+        let mut nodes: Vec<usize> = (0..self.nodes.len()).rev().collect();
+        nodes.sort_by_key(|&n| rank[self.nodes[n].d]);
+        nodes
     }
 
     /// `pre(m, set) ∩ z`, empty without computing when `set` is.

@@ -458,14 +458,26 @@ impl<'n> Game<'n> {
                 explore.push_back(id);
             }
         }
-        let z = zone;
+        let sym = &mut self.syms[s];
+        sym.expanded = true;
+        sym.succ = succ;
+        sym.post = posts;
+        self.enable(s);
+        Ok(())
+    }
+
+    /// Where in the zone of `s` each of its successor moves is enabled (guard and
+    /// target invariant), and the unions of the controller's and of nature's.
+    fn enable(&mut self, s: usize) {
         let dim = self.sys.dim;
+        let sym = &self.syms[s];
+        let ds = &self.ds[sym.d];
         let (mut ce, mut ue) = (Federation::empty(dim), Federation::empty(dim));
-        let mut enabled = Vec::with_capacity(succ.len());
-        for &(mi, t) in &succ {
-            let m = &self.ds[d].moves[mi];
+        let mut enabled = Vec::with_capacity(sym.succ.len());
+        for &(mi, t) in &sym.succ {
+            let m = &ds.moves[mi];
             let inv_t = Federation::from_dbm(self.sys.invariant_zone(&self.ds[t].disc));
-            let en = self.sys.pre_within(m, &inv_t, &self.ds[d].inv, Some(&z));
+            let en = self.sys.pre_within(m, &inv_t, &ds.inv, Some(&sym.zone));
             if m.controllable {
                 ce.union(&en)
             } else {
@@ -474,13 +486,9 @@ impl<'n> Game<'n> {
             enabled.push(en);
         }
         let sym = &mut self.syms[s];
-        sym.expanded = true;
-        sym.succ = succ;
-        sym.post = posts;
         sym.enabled = enabled;
         sym.ctrl_enabled = ce;
         sym.unc_enabled = ue;
-        Ok(())
     }
 
     /// A zone inside the goal, or inside the bad states outside the goal, is decided

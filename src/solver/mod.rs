@@ -1,14 +1,15 @@
 //! The timed game solver: zones and federations ([`zone`]), the symbolic semantics
-//! of a network ([`semantics`]), the on-the-fly game algorithm ([`game`]),
-//! strategies ([`strategy`]), counter-plays ([`counter`]), the closed-loop check
-//! of every strategy ([`check`]) and their printing ([`print`]).
+//! of a network ([`semantics`]), the game algorithms, on the fly and backward
+//! ([`game`], with the successors-first orders of [`order`]), the controller's
+//! strategies and nature's counter-plays ([`strategy`]), the closed-loop check of
+//! every strategy ([`check`]) and their printing ([`print`]).
 //!
 //! The entry point for other stages is [`decide`]: a network and one of its
 //! queries in, a verdict (with the checked strategy or the counter-play) out.
 
 pub mod check;
-pub mod counter;
 pub mod game;
+pub mod order;
 pub mod print;
 pub mod semantics;
 pub mod strategy;
@@ -59,7 +60,7 @@ pub fn decide(
                 check::check_strategy(&solved.game, &s)?;
                 s
             }
-            Verdict::NotControllable => counter::counter_play(&solved.game),
+            Verdict::NotControllable => strategy::nature_strategy(&solved.game),
         };
         let sys = &solved.game.sys;
         Some(Rendered {

@@ -82,6 +82,9 @@ fn reachable_strategy(game: &Game, player: Player) -> Strategy {
         Reacher::Controller => Player::Controller,
         Reacher::Nature => Player::Nature,
     };
+    let takes = |rules: &[Rule], m: &Move| {
+        rules.iter().any(|r| matches!(&r.action, Action::Take(parts) if *parts == m.parts))
+    };
     let mut seen = HashSet::from([game.initial()]);
     let mut queue = VecDeque::from([game.initial()]);
     let mut states = Vec::new();
@@ -95,11 +98,10 @@ fn reachable_strategy(game: &Game, player: Player) -> Strategy {
         let rules = if player == reacher {
             reacher_rules(game, d, player)
         } else {
-            opponent_rules(game, d, player)
+            opponent_rules(game, d, player, reached)
         };
         for m in &ds.moves {
-            let follows = !plays(m, player)
-                || rules.iter().any(|r| r.action == Action::Take(m.parts.clone()));
+            let follows = !plays(m, player) || takes(&rules, m);
             if let Some(t) = target(game, m).filter(|t| follows && seen.insert(*t)) {
                 queue.push_back(t);
             }
@@ -145,14 +147,14 @@ fn reacher_rules(game: &Game, d: usize, player: Player) -> Vec<Rule> {
     acc.finish()
 }
 
-/// The opponent's rules in `d`: stay out of the reacher's set.
-fn opponent_rules(game: &Game, d: usize, player: Player) -> Vec<Rule> {
+/// The opponent's rules in `d` (where the explored zones are `reached`): stay out of
+/// the reacher's set.
+fn opponent_rules(game: &Game, d: usize, player: Player, reached: Federation) -> Vec<Rule> {
     let reacher = match player {
         Player::Controller => Player::Nature,
         Player::Nature => Player::Controller,
     };
     let ds = &game.ds[d];
-    let reached = game.reached(d);
     let mut safe = reached.subtract(&ds.win);
     if player == Player::Controller {
         safe = safe.subtract(&ds.goal);

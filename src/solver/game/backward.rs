@@ -22,6 +22,7 @@
 
 use super::{Algorithm, Dbm, Diagnostic, Federation, Game, Instant, Outcome, Stats, check_limits};
 use crate::solver::Options;
+use crate::solver::order::StateGraph;
 use std::collections::VecDeque;
 use std::time::Duration;
 
@@ -129,40 +130,19 @@ impl<'n> Game<'n> {
         true
     }
 
-    /// The discrete states with every successor before its predecessors (a DFS
-    /// post-order), or a state on a cycle.
+    /// The discrete states with every successor before its predecessors, or a state
+    /// on a cycle.
     fn successors_first(&self) -> Result<Vec<usize>, usize> {
-        const NEW: u8 = 0;
-        const OPEN: u8 = 1;
-        const DONE: u8 = 2;
-        let mut mark = vec![NEW; self.ds.len()];
-        let mut order = Vec::with_capacity(self.ds.len());
-        for root in 0..self.ds.len() {
-            if mark[root] != NEW {
-                continue;
-            }
-            mark[root] = OPEN;
-            let mut stack = vec![(root, 0usize)];
-            while let Some((d, k)) = stack.last_mut() {
-                let d = *d;
-                if let Some(&(_, t)) = self.syms[d].succ.get(*k) {
-                    *k += 1;
-                    match mark[t] {
-                        OPEN => return Err(t),
-                        NEW => {
-                            mark[t] = OPEN;
-                            stack.push((t, 0));
-                        }
-                        _ => {}
-                    }
-                } else {
-                    mark[d] = DONE;
-                    order.push(d);
-                    stack.pop();
-                }
-            }
+        let edges = self
+            .syms
+            .iter()
+            .enumerate()
+            .flat_map(|(d, s)| s.succ.iter().map(move |&(_, t)| (d, t)));
+        let graph = StateGraph::new(self.ds.len(), edges);
+        match graph.on_cycle() {
+            Some(d) => Err(d),
+            None => Ok(graph.successors_first()),
         }
-        Ok(order)
     }
 
     /// The reacher's set of `d` within its hull, from the sets of its (already
@@ -187,29 +167,6 @@ impl<'n> Game<'n> {
         let ds = &mut self.ds[d];
         ds.layers = vec![(self.rank, win.clone())];
         ds.win = win;
-    }
-
-    /// Where in `d`'s zone each of its moves is enabled.
-    fn enable(&mut self, d: usize) {
-        let dim = self.sys.dim;
-        let zone = &self.syms[d].zone;
-        let (mut ce, mut ue) = (Federation::empty(dim), Federation::empty(dim));
-        let mut enabled = Vec::with_capacity(self.syms[d].succ.len());
-        for &(mi, t) in &self.syms[d].succ {
-            let m = &self.ds[d].moves[mi];
-            let inv_t = Federation::from_dbm(self.sys.invariant_zone(&self.ds[t].disc));
-            let en = self.sys.pre_within(m, &inv_t, &self.ds[d].inv, Some(zone));
-            if m.controllable {
-                ce.union(&en)
-            } else {
-                ue.union(&en)
-            }
-            enabled.push(en);
-        }
-        let sym = &mut self.syms[d];
-        sym.enabled = enabled;
-        sym.ctrl_enabled = ce;
-        sym.unc_enabled = ue;
     }
 }
 
