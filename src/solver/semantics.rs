@@ -234,18 +234,9 @@ impl<'n> System<'n> {
         ch: usize,
         enabled: &[Vec<usize>],
     ) -> Vec<Vec<(AutId, usize)>> {
-        let mut out = Vec::new();
-        for (other, edges) in enabled.iter().enumerate() {
-            if other == aut {
-                continue;
-            }
-            for &r in edges {
-                if self.receives(other, r, ch) {
-                    out.push(vec![(aut, e), (other, r)]);
-                }
-            }
-        }
-        out
+        self.receivers(aut, ch, enabled)
+            .flat_map(|(other, recv)| recv.into_iter().map(move |r| vec![(aut, e), (other, r)]))
+            .collect()
     }
 
     /// A broadcast: the sender and, for every other automaton with an enabled
@@ -258,26 +249,29 @@ impl<'n> System<'n> {
         enabled: &[Vec<usize>],
     ) -> Vec<Vec<(AutId, usize)>> {
         let mut combos = vec![vec![(aut, e)]];
-        for (other, edges) in enabled.iter().enumerate() {
-            if other == aut {
-                continue;
-            }
-            let recv: Vec<usize> =
-                edges.iter().copied().filter(|&r| self.receives(other, r, ch)).collect();
-            if recv.is_empty() {
-                continue;
-            }
-            let mut next = Vec::new();
-            for c in &combos {
-                for &r in &recv {
-                    let mut c2 = c.clone();
-                    c2.push((other, r));
-                    next.push(c2);
-                }
-            }
-            combos = next;
+        for (other, recv) in self.receivers(aut, ch, enabled) {
+            combos = combos
+                .iter()
+                .flat_map(|c| recv.iter().map(move |&r| [c.as_slice(), &[(other, r)]].concat()))
+                .collect();
         }
         combos
+    }
+
+    /// Every automaton but `aut` with enabled edges receiving on `ch`, and those edges.
+    fn receivers<'a>(
+        &'a self,
+        aut: AutId,
+        ch: usize,
+        enabled: &'a [Vec<usize>],
+    ) -> impl Iterator<Item = (AutId, Vec<usize>)> + 'a {
+        enabled.iter().enumerate().filter(move |&(other, _)| other != aut).filter_map(
+            move |(other, edges)| {
+                let recv: Vec<usize> =
+                    edges.iter().copied().filter(|&r| self.receives(other, r, ch)).collect();
+                (!recv.is_empty()).then_some((other, recv))
+            },
+        )
     }
 
     fn receives(&self, aut: AutId, e: usize, ch: usize) -> bool {
