@@ -79,11 +79,14 @@ pub fn value_controllable(domain: &Domain, sv: SvId, value: ValueId, opts: &Opti
 /// names the value of every state variable; `X.value` only that of the state variable
 /// whose component or timeline is `X` (or whose qualified name `component.timeline` is).
 pub fn names_value(entry: &str, sv: &crate::ir::StateVar, value: &str) -> bool {
+    names_value_of(entry, &[&sv.component, &sv.timeline, &sv.qualified_name()], value)
+}
+
+/// Does `entry` name `value` of the timeline or state variable known by `names`?
+pub fn names_value_of(entry: &str, names: &[&str], value: &str) -> bool {
     match entry.rsplit_once('.') {
         None => entry == value,
-        Some((x, v)) => {
-            v == value && (x == sv.component || x == sv.timeline || x == sv.qualified_name())
-        }
+        Some((x, v)) => v == value && names.contains(&x),
     }
 }
 

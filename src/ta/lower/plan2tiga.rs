@@ -158,10 +158,7 @@ fn domain_controllable(
         // no domain: a qualified entry names the value on the timeline of that name
         let tl_name = &plan.timelines[tl].name;
         return tok.is_none_or(|t| {
-            !opts.uncontrollable.iter().any(|u| match u.rsplit_once('.') {
-                None => *u == t.value,
-                Some((x, v)) => x == tl_name && v == t.value,
-            })
+            !opts.uncontrollable.iter().any(|u| super::names_value_of(u, &[tl_name], &t.value))
         });
     };
     let Some(sv) = d.find_sv(&plan.timelines[tl].name) else { return true };
