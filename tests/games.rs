@@ -82,6 +82,18 @@ impl One {
     }
 }
 
+/// `one()` with a location `l1` and nature forced round `l0 -> l1 -> l0` by the
+/// invariants `x <= 2` (each edge resets `x`).
+fn forced_cycle() -> (One, usize) {
+    let mut g = one();
+    let l1 = g.b.loc(g.a, "l1");
+    g.b.loc_mut(g.a, g.l0).inv(g.x, 2);
+    g.b.loc_mut(g.a, l1).inv(g.x, 2);
+    g.b.edge(g.a, g.l0, l1).reset(g.x).nature();
+    g.b.edge(g.a, l1, g.l0).reset(g.x).nature();
+    (g, l1)
+}
+
 type Case = (&'static str, fn() -> Verdict, Verdict);
 
 const CASES: &[Case] = &[
@@ -102,29 +114,12 @@ const CASES: &[Case] = &[
     ),
     // Nature is forced round l0 -> l1 -> l0 by the invariants x <= 2 forever; the
     // bad location is never entered: the safety game is won.
-    (
-        "forced cycle that stays safe",
-        || {
-            let mut g = one();
-            let l1 = g.b.loc(g.a, "l1");
-            g.b.loc_mut(g.a, g.l0).inv(g.x, 2);
-            g.b.loc_mut(g.a, l1).inv(g.x, 2);
-            g.b.edge(g.a, g.l0, l1).reset(g.x).nature();
-            g.b.edge(g.a, l1, g.l0).reset(g.x).nature();
-            g.safety()
-        },
-        WIN,
-    ),
+    ("forced cycle that stays safe", || forced_cycle().0.safety(), WIN),
     // The same cycle with a way out for nature from l1 into bad: lost.
     (
         "forced cycle with a way into bad",
         || {
-            let mut g = one();
-            let l1 = g.b.loc(g.a, "l1");
-            g.b.loc_mut(g.a, g.l0).inv(g.x, 2);
-            g.b.loc_mut(g.a, l1).inv(g.x, 2);
-            g.b.edge(g.a, g.l0, l1).reset(g.x).nature();
-            g.b.edge(g.a, l1, g.l0).reset(g.x).nature();
+            let (mut g, l1) = forced_cycle();
             g.b.edge(g.a, l1, g.bad).nature();
             g.safety()
         },

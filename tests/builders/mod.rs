@@ -293,9 +293,7 @@ pub fn platinum_mirror(stem: &str) -> Option<Plan> {
                     ],
                 )],
             );
-            let (a, b) = (at_tl(&p, "pm", "1"), at_tl(&p, "pm", "3"));
             p.relations.push(before(&p, "1", "3", 60, Some(70)));
-            let _ = (a, b);
             Some(p)
         }
         _ => None,
