@@ -118,10 +118,16 @@ fn plan_cases(corpus: &Path) -> Vec<Case> {
 }
 
 /// The consistent GOAC plan solved as planned (only the visibility window is
-/// nature's) and with the paper's uncontrollable activities.
+/// nature's), with the paper's uncontrollable activities, and with every value named
+/// `TakingPicture` nature's: MissionTimeline's too, whose end the plan requires to
+/// coincide with the end of a contingent Communicating (CONTAINS [0,+INF] [0,0]),
+/// which no controller can ensure.
 fn solve_cases(name: &str, files: &[PathBuf]) -> Vec<Case> {
-    let runs: [(&[&str], &str); 2] =
-        [(&[], "controllable"), (&["--uncontrollable", PAPER_UNCONTROLLABLE], "controllable")];
+    let runs: [(&[&str], &str); 3] = [
+        (&[], "controllable"),
+        (&["--uncontrollable", PAPER_UNCONTROLLABLE], "controllable"),
+        (&["--uncontrollable", "GoingTo,MovingTo,TakingPicture,Communicating"], "not controllable"),
+    ];
     runs.into_iter()
         .map(|(args, verdict)| Case {
             name: format!("{name} solve {}", args.join(" ")),
@@ -131,14 +137,13 @@ fn solve_cases(name: &str, files: &[PathBuf]) -> Vec<Case> {
         .collect()
 }
 
-/// `tgac solve` on a domain and a plan: the verdict of its JSON line, and the
+/// `tgac solve` on a plan (and its domain): the verdict of its JSON line, and the
 /// evidence (the checked strategy or the counter-play) written.
 fn run_solve(case: &Case, args: &[&str], verdict: &str) -> Result<(), String> {
-    let evidence = std::env::temp_dir().join(format!(
-        "tgac-corpus-{}-{}.json",
-        std::process::id(),
-        args.len()
-    ));
+    static RUNS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+    let run = RUNS.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let evidence =
+        std::env::temp_dir().join(format!("tgac-corpus-{}-{run}.json", std::process::id()));
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_tgac"))
         .arg("solve")
         .args(&case.files)
