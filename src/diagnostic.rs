@@ -145,16 +145,19 @@ pub const CODES: &[CodeInfo] = &[
     CodeInfo {
         code: "E0005",
         title: "expected exactly one plan",
-        explanation: "`tgac build` and `tgac solve` work on one plan: give one domain (.ddl) and \
-                      one plan, either a tgac PLAN unit or PLATINUm plan text.",
+        explanation: "`tgac build`, `tgac solve` and `tgac dump --stage ta` work on one plan: \
+                      give one domain (.ddl) and one plan, either a tgac PLAN unit or PLATINUm plan \
+                      text, or a PLATINUm plan alone with `--encoding plan2tiga`.",
     },
     CodeInfo {
         code: "E0006",
         title: "a plan without a usable domain",
-        explanation: "Building or solving a plan needs its domain, grounded into state variables. \
-                      A PLAN unit names its domain; a PLATINUm plan, which names none, uses the \
-                      only domain given. Give the domain's .ddl file, and fix the errors reported \
-                      on it.",
+        explanation: "Building or solving a plan with the paper's encoding needs its domain, \
+                      grounded into state variables. A PLAN unit names its domain; a PLATINUm \
+                      plan, which names none, uses the only domain given. Give the domain's .ddl \
+                      file, and fix the errors reported on it. Only the plan2tiga encoding \
+                      (`--encoding plan2tiga`) lowers a PLATINUm plan given with no domain at all; \
+                      a domain that is given must still serve the plan.",
     },
 ];
 

@@ -130,8 +130,9 @@ well-formed; this comes from a hand-written or edited JSON file.",
     CodeInfo {
         code: "E0609",
         title: "unsupported solve input",
-        explanation: "`tgac solve` takes either one network file (`NET.json`) or a domain and a \
-plan (`DOMAIN.ddl PLAN`). The files given are neither.",
+        explanation: "`tgac solve` takes one network file (`NET.json`), a domain and a plan \
+(`DOMAIN.ddl PLAN`), or a PLATINUm plan alone (`PLAN --encoding plan2tiga`). The files given are \
+none of these.",
     },
     CodeInfo {
         code: "E0610",
