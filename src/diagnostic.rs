@@ -159,6 +159,13 @@ pub const CODES: &[CodeInfo] = &[
                       (`--encoding plan2tiga`) lowers a PLATINUm plan given with no domain at all; \
                       a domain that is given must still serve the plan.",
     },
+    CodeInfo {
+        code: "E0007",
+        title: "a file that holds nothing",
+        explanation: "A file given on the command line is empty or holds only white space and \
+                      comments, so it holds no domain, problem or plan. Most often the wrong \
+                      file was named, or it was truncated; give the file that holds the unit.",
+    },
 ];
 
 /// Every code of every stage.
@@ -202,14 +209,62 @@ pub fn render_json(diags: &[Diagnostic], sources: &SourceMap) -> String {
 }
 
 /// Renders diagnostics for a terminal through miette (no colours when `plain`).
+/// A diagnostic that miette cannot show (a label on a line longer than
+/// [`MAX_GRAPHICAL_LINE`] bytes, where it would print the whole line and, beyond
+/// 65,535 columns, panic) or that it fails to render is printed by [`render_plain`].
 pub fn render_terminal(diags: &[Diagnostic], sources: &SourceMap, plain: bool) -> String {
     use miette::{GraphicalReportHandler, GraphicalTheme};
     let theme = if plain { GraphicalTheme::unicode_nocolor() } else { GraphicalTheme::unicode() };
     let handler = GraphicalReportHandler::new_themed(theme).with_width(100);
     let mut out = String::new();
     for d in diags {
-        let report = MietteView::new(d, sources);
-        handler.render_report(&mut out, &report).expect("rendering to a string cannot fail");
+        if !fits_graphical(d, sources) {
+            out.push_str(&render_plain(std::slice::from_ref(d), sources));
+            continue;
+        }
+        let mut one = String::new();
+        match handler.render_report(&mut one, &MietteView::new(d, sources)) {
+            Ok(()) => out.push_str(&one),
+            Err(_) => out.push_str(&render_plain(std::slice::from_ref(d), sources)),
+        }
+    }
+    out
+}
+
+/// The longest source line (in bytes) that [`render_terminal`] shows with miette.
+pub const MAX_GRAPHICAL_LINE: usize = 4096;
+
+/// True when every label lies on lines short enough to be shown with miette.
+fn fits_graphical(d: &Diagnostic, sources: &SourceMap) -> bool {
+    d.labels.iter().all(|l| {
+        let file = sources.get(l.span.file);
+        file.line_len(l.span.start as usize) <= MAX_GRAPHICAL_LINE
+            && file.line_len(l.span.end as usize) <= MAX_GRAPHICAL_LINE
+    })
+}
+
+/// Renders diagnostics in a plain form that cannot fail: `error[CODE]: message`,
+/// then `  --> file:line:col: label` for each label, help and notes.
+pub fn render_plain(diags: &[Diagnostic], sources: &SourceMap) -> String {
+    let mut out = String::new();
+    for d in diags {
+        let severity = match d.severity {
+            Severity::Error => "error",
+            Severity::Warning => "warning",
+            Severity::Note => "note",
+        };
+        out.push_str(&format!("{severity}[{}]: {}\n", d.code, d.message));
+        for l in &d.labels {
+            let tail =
+                if l.message.is_empty() { String::new() } else { format!(": {}", l.message) };
+            out.push_str(&format!("  --> {}{tail}\n", sources.locate(l.span)));
+        }
+        if let Some(h) = &d.help {
+            out.push_str(&format!("  help: {h}\n"));
+        }
+        for n in &d.notes {
+            out.push_str(&format!("  note: {n}\n"));
+        }
     }
     out
 }

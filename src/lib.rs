@@ -11,6 +11,7 @@
 pub mod cli;
 pub mod diagnostic;
 pub mod export;
+pub mod fuzzing;
 pub mod ir;
 pub mod plan;
 pub mod sema;

@@ -70,6 +70,14 @@ impl SourceFile {
         (line + 1, col + 1)
     }
 
+    /// The byte length of the line holding `offset` (without its newline).
+    pub fn line_len(&self, offset: usize) -> usize {
+        let line = self.line_starts.partition_point(|&s| s <= offset).saturating_sub(1);
+        let start = self.line_starts[line];
+        let end = self.line_starts.get(line + 1).map_or(self.text.len(), |&next| next - 1);
+        end.saturating_sub(start)
+    }
+
     pub fn slice(&self, span: Span) -> &str {
         &self.text[span.range()]
     }

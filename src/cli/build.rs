@@ -124,7 +124,7 @@ pub fn stats_line(net: &crate::ta::Network) -> String {
 
 /// Lowers the one plan of a run (see [`super::load::single_plan`]; a plan alone needs
 /// the plan2tiga encoding); problems are reported into the session.
-pub(super) fn lower_loaded<'a>(
+pub fn lower_loaded<'a>(
     session: &mut Session,
     loaded: &'a super::load::Loaded,
     opts: &Options,

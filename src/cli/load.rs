@@ -54,12 +54,22 @@ pub struct Loaded {
 
 /// Reads, parses and checks every file; reports all diagnostics into `session`.
 pub fn load(paths: &[PathBuf], session: &mut Session) -> Loaded {
-    let mut loaded = Loaded::default();
     let files = read_all(paths, session);
+    load_sources(&files, session)
+}
+
+/// Parses and checks files already in `session.sources` (what [`load`] does after
+/// reading; the fuzzing entry points call it on generated text).
+pub fn load_sources(files: &[FileId], session: &mut Session) -> Loaded {
+    let mut loaded = Loaded::default();
     let mut platinum = Vec::new();
     let mut parsed = Vec::new();
-    for id in files {
+    for &id in files {
         let text = &session.sources.get(id).text;
+        if let Some(d) = empty_file(id, text) {
+            session.report([d]);
+            continue;
+        }
         match kind_of(text) {
             FileKind::Platinum => platinum.push(id),
             FileKind::Network => loaded.networks.push(id),
@@ -84,6 +94,19 @@ pub fn load(paths: &[PathBuf], session: &mut Session) -> Loaded {
         }
     }
     loaded
+}
+
+/// E0007 when `text` holds nothing but white space and comments (`//`, `/* */`).
+pub fn empty_file(id: FileId, text: &str) -> Option<Diagnostic> {
+    if !crate::plan::platinum_lexer::lex(text).is_empty() {
+        return None;
+    }
+    let what = if text.trim().is_empty() { "is empty" } else { "holds only comments" };
+    Some(
+        Diagnostic::error("E0007", format!("the file {what}: it holds no domain, problem or plan"))
+            .at(crate::source::Span::new(id, 0, 0), "nothing here")
+            .help("give a DDL domain, a PDL problem, a tgac PLAN unit, PLATINUm plan text or a JSON network"),
+    )
 }
 
 fn read_all(paths: &[PathBuf], session: &mut Session) -> Vec<FileId> {

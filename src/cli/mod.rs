@@ -4,14 +4,15 @@
 //! Exit status: 0 success (no errors), 1 errors in the input (or a lost game is
 //! still 0: a verdict is a result), 2 usage errors, 3 internal errors.
 
-mod build;
+pub mod build;
 mod check;
 mod convert;
 mod dump;
 mod explain;
 mod fmt;
 pub mod io;
-mod load;
+pub mod limits;
+pub mod load;
 pub mod solve;
 
 use crate::diagnostic::{self, Diagnostic};
@@ -92,12 +93,13 @@ impl Session {
         if self.diagnostics.is_empty() {
             return;
         }
-        let text = match self.error_format {
+        let text = guarded(|| match self.error_format {
             ErrorFormat::Json => diagnostic::render_json(&self.diagnostics, &self.sources),
             ErrorFormat::Human => {
                 diagnostic::render_terminal(&self.diagnostics, &self.sources, !self.color)
             }
-        };
+        })
+        .unwrap_or_else(|| diagnostic::render_plain(&self.diagnostics, &self.sources));
         eprint!("{text}");
         self.diagnostics.clear();
     }
@@ -108,6 +110,17 @@ impl Session {
         self.flush();
         if failed { ExitCode::from(1) } else { ExitCode::SUCCESS }
     }
+}
+
+/// Runs `render`, the guard at the rendering boundary: `None` when it panicked
+/// (quietly: the panic message is not printed), so that the caller can fall back
+/// to [`diagnostic::render_plain`] instead of aborting with the diagnostics lost.
+pub fn guarded(render: impl FnOnce() -> String) -> Option<String> {
+    let hook = std::panic::take_hook();
+    std::panic::set_hook(Box::new(|_| {}));
+    let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(render));
+    std::panic::set_hook(hook);
+    result.ok()
 }
 
 pub fn main() -> ExitCode {

@@ -13,7 +13,6 @@ use crate::ta::{Network, Query};
 use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::process::ExitCode;
-use std::time::Duration;
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
@@ -33,17 +32,8 @@ pub struct Args {
     /// Print the strategy or counter-play explained on the plan (origins of edges).
     #[arg(long)]
     pub explain: bool,
-    /// Stop after this many seconds without a verdict.
-    #[arg(long, value_name = "SECONDS")]
-    pub timeout: Option<f64>,
-    /// Stop after this many symbolic states without a verdict (the backward
-    /// algorithm has one per discrete state).
-    #[arg(long, value_name = "N")]
-    pub max_states: Option<usize>,
-    /// Stop when resident memory exceeds this many MiB (default: 90% of the
-    /// memory available at start).
-    #[arg(long, value_name = "MIB")]
-    pub max_memory: Option<u64>,
+    #[command(flatten)]
+    pub limits: super::limits::LimitArgs,
     /// Which game algorithm.
     #[arg(long, value_enum, default_value_t = AlgorithmArg::Auto)]
     pub algorithm: AlgorithmArg,
@@ -100,17 +90,10 @@ pub fn run(args: Args, session: &mut Session) -> Option<ExitCode> {
     let mut progress = Progress::new();
     let mut hook = |s: &Stats| progress.show(s);
     let tty = std::io::stderr().is_terminal();
-    let mut opts = Options {
-        max_states: args.max_states,
-        timeout: args.timeout.map(Duration::from_secs_f64),
-        max_memory: Some(args.max_memory.map_or_else(default_memory, |m| m << 20)),
-        algorithm: args.algorithm.algorithm(),
-        progress: if tty && session.error_format == ErrorFormat::Human {
-            Some(&mut hook)
-        } else {
-            None
-        },
-    };
+    let mut opts: Options = args.limits.options(args.algorithm.algorithm());
+    if tty && session.error_format == ErrorFormat::Human {
+        opts.progress = Some(&mut hook);
+    }
     let decision = solver::decide(&net, &query, &mut opts, evidence);
     progress.clear();
     let decision = match decision {
@@ -131,6 +114,7 @@ fn report(args: &Args, decision: &Decision, session: &mut Session) -> Option<Exi
     let peak = solver::game::memory_kib("VmHWM:");
     match decision {
         Decision::Unknown { limit, stats } => {
+            session.report([solver::limit_diagnostic(limit, stats)]);
             match args.format {
                 Format::Human => {
                     out!("unknown: {limit}");
@@ -139,6 +123,7 @@ fn report(args: &Args, decision: &Decision, session: &mut Session) -> Option<Exi
                 Format::Json => out!(
                     "{}",
                     serde_json::json!({"verdict": "unknown", "reason": limit.to_string(),
+                        "code": limit.code(),
                         "query": args.query, "stats": stats, "peak_memory_kib": peak})
                 ),
             }
@@ -247,14 +232,6 @@ fn pick_query(net: &Network, n: usize) -> Result<&Query, Diagnostic> {
         ));
     }
     Ok(&net.queries[n - 1])
-}
-
-fn default_memory() -> u64 {
-    let avail = std::fs::read_to_string("/proc/meminfo").ok().and_then(|s| {
-        let line = s.lines().find(|l| l.starts_with("MemAvailable:"))?.to_string();
-        line.split_whitespace().nth(1)?.parse::<u64>().ok()
-    });
-    avail.map_or(u64::MAX, |kib| kib * 1024 / 10 * 9)
 }
 
 /// A one-line progress display on stderr for solves longer than a second.

@@ -91,6 +91,17 @@ pub enum Limit {
     Memory(u64),
 }
 
+impl Limit {
+    /// The diagnostic code of the limit (E0612 states, E0613 time, E0614 memory).
+    pub fn code(&self) -> &'static str {
+        match self {
+            Limit::States(_) => "E0612",
+            Limit::Timeout(_) => "E0613",
+            Limit::Memory(_) => "E0614",
+        }
+    }
+}
+
 impl std::fmt::Display for Limit {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
@@ -352,7 +363,7 @@ fn check_limits(opts: &Options, game: &Game, start: Instant, tick: u64) -> Optio
         return Some(Limit::Timeout(start.elapsed()));
     }
     if let Some(m) = opts.max_memory
-        && tick.is_multiple_of(1024)
+        && (tick == 1 || tick.is_multiple_of(1024))
         && let Some(rss) = memory_kib("VmRSS:")
         && rss * 1024 > m
     {

@@ -77,6 +77,16 @@ pub fn decide(
     Ok(Decision::Decided { verdict: solved.verdict, stats, evidence })
 }
 
+/// The coded message of a solve stopped by `limit`, with the partial statistics.
+pub fn limit_diagnostic(limit: &Limit, stats: &Stats) -> Diagnostic {
+    Diagnostic::error(limit.code(), format!("no verdict: {limit}"))
+        .note(format!(
+            "explored so far: {} symbolic states ({} discrete), {} waiting, {} zones, {:.3} s",
+            stats.states, stats.discrete_states, stats.waiting, stats.zones, stats.seconds
+        ))
+        .help("raise the limit (`--max-states`, `--timeout`, `--max-memory`) to get a verdict")
+}
+
 /// Codes of the solver.
 pub const CODES: &[CodeInfo] = &[
     CodeInfo {
@@ -150,5 +160,27 @@ all of its successors, which is exact only when no discrete state can come back 
 from plans never come back: every move ends a token or breaks a requirement). This network has a \
 cycle of discrete states through the one named. Use `--algorithm on-the-fly`, or `auto`, which \
 picks the backward algorithm only for acyclic graphs.",
+    },
+    CodeInfo {
+        code: "E0612",
+        title: "state limit reached",
+        explanation: "The solve explored as many symbolic states as `--max-states N` allows \
+without deciding the game, and stopped: no verdict (`unknown`, exit status 3). The statistics of \
+the partial exploration are printed. Raise the limit, or omit it.",
+    },
+    CodeInfo {
+        code: "E0613",
+        title: "time limit reached",
+        explanation: "The solve ran for the `--timeout SECONDS` given without deciding the game, \
+and stopped: no verdict (`unknown`, exit status 3), with the statistics of the partial \
+exploration. Raise the limit, or omit it.",
+    },
+    CodeInfo {
+        code: "E0614",
+        title: "memory limit reached",
+        explanation: "The resident memory of the process (read from /proc/self/status) went over \
+`--max-memory MIB` (by default half of the machine's memory, at most 90% of what is available at \
+start), so the solve stopped before the machine ran out: no verdict (`unknown`, exit status 3), \
+with the statistics of the partial exploration. Raise the limit, or solve a smaller plan.",
     },
 ];

@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# Builds the seed corpora of the fuzz targets in fuzz/corpus/<target>/ from the
+# examples, the ui tests, the standard library and, when TGAC_CORPUS is set (or
+# ../shared/corpus exists), the PLATINUm corpus; the network seeds are the JSON
+# networks `tgac build --emit json` makes of the example plans. Nothing made here
+# is committed (fuzz/.gitignore).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root=$(pwd)
+corpus=${TGAC_CORPUS:-$root/../shared/corpus}
+out=fuzz/corpus
+mkdir -p "$out"/{ddl,pdl,plan,platinum,network,shapes}
+
+# copy FILE TARGET: the seed is named by its content's hash (no duplicates).
+copy() { cp "$1" "$out/$2/$(sha1sum "$1" | cut -c1-16)"; }
+
+for f in examples/*/*.ddl stdlib/*.ddl tests/ui/*.ddl; do copy "$f" ddl; done
+for f in tests/ui/*.pdl; do copy "$f" pdl; done
+for f in examples/*/*.plan tests/ui/*.tplan; do copy "$f" plan; done
+for f in fuzz/regressions/*/*; do [ -f "$f" ] && copy "$f" "$(basename "$(dirname "$f")")"; done
+if [ -d "$corpus/platinum" ]; then
+    for f in "$corpus"/platinum/goac/dom/*.ddl; do copy "$f" ddl; done
+    for f in "$corpus"/platinum/goac/prob/*.pdl; do copy "$f" pdl; done
+    for f in $(find "$corpus/platinum/plans" -name '*.plan'); do copy "$f" platinum; done
+else
+    echo "seed.sh: no PLATINUm corpus at $corpus (set TGAC_CORPUS); skipped it" >&2
+fi
+
+# Networks: every example plan lowered with both encodings.
+cargo build -q --release
+tmp=$(mktemp -d)
+for plan in examples/*/*.plan; do
+    dom=$(ls "$(dirname "$plan")"/*.ddl)
+    for enc in paper plan2tiga; do
+        d="$tmp/$(basename "$plan" .plan)-$enc"
+        if target/release/tgac build "$dom" "$plan" --encoding "$enc" --emit json -o "$d" >/dev/null 2>&1; then
+            for j in "$d"/*.json; do copy "$j" network; done
+        fi
+    done
+done
+rm -rf "$tmp"
+for t in ddl pdl plan platinum network shapes; do
+    echo "$t: $(ls "$out/$t" | wc -l) seeds"
+done

@@ -1,0 +1,190 @@
+//! End-to-end entry points for fuzzing: one function a reader, from raw bytes
+//! through the lexer, the parser, the checks (and, for clean inputs, the
+//! lowering or a bounded solve) to the rendering of every diagnostic, graphical
+//! (miette) and JSON.
+//!
+//! The cargo-fuzz targets under `fuzz/` and the stable test `tests/fuzz_replay.rs`
+//! call the same [`run`], so a crash found by a fuzzer is replayed by `cargo test`
+//! from its file in `fuzz/regressions/<target>/`. No I/O happens here: the input
+//! is given as bytes and companion files (the domain a problem or plan is checked
+//! against) are compiled in.
+//!
+//! Adding a reader is a few lines: a variant of [`Target`], its name in
+//! [`Target::ALL`], its companions, and what is done with a clean input in
+//! [`run`]; then a three-line file in `fuzz/fuzz_targets/` (see docs/fuzzing.md).
+
+use crate::cli::{ErrorFormat, Session, load};
+use crate::diagnostic::{self, Diagnostic};
+use crate::solver::{self, Options};
+use crate::ta::lower::{Encoding, Options as LowerOptions};
+use std::time::Duration;
+
+/// The domain that problems and plans of the fuzzers are checked against.
+const ROVER: &str = include_str!("../examples/rover/rover.ddl");
+
+/// The readers that are fuzzed.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Target {
+    /// DDL.3 domains (alone).
+    Ddl,
+    /// PDL problems, with the rover domain.
+    Pdl,
+    /// tgac PLAN units, with the rover domain; lowered with the paper's encoding.
+    Plan,
+    /// PLATINUm plan text, alone; lowered with the plan2tiga encoding.
+    Platinum,
+    /// JSON networks; solved with small limits.
+    Network,
+}
+
+impl Target {
+    pub const ALL: [Target; 5] =
+        [Target::Ddl, Target::Pdl, Target::Plan, Target::Platinum, Target::Network];
+
+    /// The name of the fuzz target and of its folders (`fuzz/regressions/<name>/`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Target::Ddl => "ddl",
+            Target::Pdl => "pdl",
+            Target::Plan => "plan",
+            Target::Platinum => "platinum",
+            Target::Network => "network",
+        }
+    }
+
+    pub fn from_name(name: &str) -> Option<Target> {
+        Target::ALL.into_iter().find(|t| t.name() == name)
+    }
+
+    /// The file name the input is given (diagnostics show it).
+    fn file_name(self) -> &'static str {
+        match self {
+            Target::Ddl => "fuzz.ddl",
+            Target::Pdl => "fuzz.pdl",
+            Target::Plan => "fuzz.tplan",
+            Target::Platinum => "fuzz.plan",
+            Target::Network => "fuzz.json",
+        }
+    }
+
+    /// Files loaded with the input: `(name, text)`.
+    fn companions(self) -> &'static [(&'static str, &'static str)] {
+        match self {
+            Target::Pdl | Target::Plan => &[("rover.ddl", ROVER)],
+            Target::Ddl | Target::Platinum | Target::Network => &[],
+        }
+    }
+}
+
+/// What a run made of an input (for tests and statistics; the fuzzers look only
+/// for panics, timeouts and memory).
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct Report {
+    pub diagnostics: usize,
+    pub errors: bool,
+    /// The codes of the diagnostics, in order.
+    pub codes: Vec<String>,
+    /// Bytes of graphical and JSON rendering.
+    pub rendered: usize,
+    /// A network was built (plans) or read (networks).
+    pub network: bool,
+}
+
+/// Runs `data` end to end as an input of `target` (with the target's companion
+/// files). Invalid UTF-8 is reported as `tgac check` reports it (E0001) and the
+/// text is then read with replacement characters, so that the readers see it too.
+pub fn run(target: Target, data: &[u8]) -> Report {
+    let mut files: Vec<(&str, &[u8])> =
+        target.companions().iter().map(|(name, text)| (*name, text.as_bytes())).collect();
+    files.push((target.file_name(), data));
+    run_files(target, &files)
+}
+
+/// Runs several files together as `tgac check` would, then does what `target`
+/// does with a clean input (the structure-aware fuzzer gives a generated domain
+/// with a generated plan).
+pub fn run_files(target: Target, files: &[(&str, &[u8])]) -> Report {
+    let mut session = Session {
+        sources: Default::default(),
+        diagnostics: Vec::new(),
+        error_format: ErrorFormat::Human,
+        color: false,
+    };
+    let mut ids = Vec::new();
+    for (name, data) in files {
+        let text = match std::str::from_utf8(data) {
+            Ok(t) => t.to_string(),
+            Err(e) => {
+                session.report([Diagnostic::error("E0001", format!("cannot read `{name}`: {e}"))]);
+                String::from_utf8_lossy(data).into_owned()
+            }
+        };
+        ids.push(session.sources.add(*name, text));
+    }
+    let loaded = load::load_sources(&ids, &mut session);
+    let network = !session.has_errors() && clean_run(target, &loaded, &mut session);
+    render(session, network)
+}
+
+/// What is done with an input that checked without errors: plans are lowered,
+/// networks are solved with small limits. True when a network was made or read.
+fn clean_run(target: Target, loaded: &load::Loaded, session: &mut Session) -> bool {
+    match target {
+        Target::Plan | Target::Platinum => {
+            let encoding =
+                if target == Target::Plan { Encoding::Paper } else { Encoding::Plan2tiga };
+            let opts = LowerOptions { encoding, uncontrollable: Vec::new() };
+            crate::cli::build::lower_loaded(session, loaded, &opts).is_some()
+        }
+        Target::Network => {
+            let Some(&id) = loaded.networks.first() else { return false };
+            match crate::export::json::read_json(&session.sources.get(id).text) {
+                Ok(net) => {
+                    solve_bounded(&net, session);
+                    true
+                }
+                Err(d) => {
+                    session.report([d]);
+                    false
+                }
+            }
+        }
+        Target::Ddl | Target::Pdl => false,
+    }
+}
+
+/// Solves every query of `net` with evidence, within a few hundred states.
+fn solve_bounded(net: &crate::ta::Network, session: &mut Session) {
+    for query in &net.queries {
+        let mut opts = Options {
+            max_states: Some(300),
+            timeout: Some(Duration::from_millis(500)),
+            ..Options::default()
+        };
+        match solver::decide(net, query, &mut opts, true) {
+            Ok(solver::Decision::Unknown { limit, stats }) => {
+                session.report([solver::limit_diagnostic(&limit, &stats)])
+            }
+            Ok(solver::Decision::Decided { .. }) => {}
+            Err(d) => session.report([d]),
+        }
+    }
+}
+
+/// Renders every diagnostic both ways (the JSON must parse back) and reports.
+fn render(session: Session, network: bool) -> Report {
+    let diags = &session.diagnostics;
+    let graphical = diagnostic::render_terminal(diags, &session.sources, true);
+    let json = diagnostic::render_json(diags, &session.sources);
+    for line in json.lines() {
+        let back: Result<serde_json::Value, _> = serde_json::from_str(line);
+        assert!(back.is_ok(), "rendered JSON does not parse: {line}");
+    }
+    Report {
+        diagnostics: diags.len(),
+        errors: diagnostic::has_errors(diags),
+        codes: diags.iter().map(|d| d.code.clone()).collect(),
+        rendered: graphical.len() + json.len(),
+        network,
+    }
+}
