@@ -27,14 +27,15 @@ else
 fi
 
 # Networks: every example plan lowered with both encodings.
-cargo build -q --release
+cargo build -q
 tmp=$(mktemp -d)
 for plan in examples/*/*.plan; do
     dom=$(ls "$(dirname "$plan")"/*.ddl)
     for enc in paper plan2tiga; do
         d="$tmp/$(basename "$plan" .plan)-$enc"
-        if target/release/tgac build "$dom" "$plan" --encoding "$enc" --emit json -o "$d" >/dev/null 2>&1; then
-            for j in "$d"/*.json; do copy "$j" network; done
+        if target/debug/tgac build "$dom" "$plan" --encoding "$enc" --emit json -o "$d" >/dev/null 2>&1; then
+            # small networks only: a seed sets the inputs' size, and the solve time
+            for j in "$d"/*.json; do if [ "$(stat -c %s "$j")" -le 50000 ]; then copy "$j" network; fi; done
         fi
     done
 done

@@ -168,7 +168,8 @@ impl Shape {
 
     fn ddl(&self) -> String {
         let mut s = String::from("DOMAIN Shape {\n");
-        let _ = writeln!(s, "    TEMPORAL_MODULE temporal_module = [0, {0}], {0};", self.horizon.ddl());
+        let _ =
+            writeln!(s, "    TEMPORAL_MODULE temporal_module = [0, {0}], {0};", self.horizon.ddl());
         if let Some((lo, hi)) = self.param {
             let _ = writeln!(s, "    PAR_TYPE NumericParameterType p = {};", bound(lo, hi));
         }
@@ -179,10 +180,16 @@ impl Shape {
                     format!("{}{}", if nature { "<u> " } else { "" }, self.value_decl(i, j, "p"))
                 })
                 .collect();
-            let _ = writeln!(s, "    COMP_TYPE SingletonStateVariable T{i} ({}) {{", decls.join(", "));
+            let _ =
+                writeln!(s, "    COMP_TYPE SingletonStateVariable T{i} ({}) {{", decls.join(", "));
             for (j, value) in var.values.iter().enumerate() {
                 let (lo, hi) = value.duration;
-                let _ = writeln!(s, "        VALUE {} {} MEETS {{", self.value_decl(i, j, "?x"), bound(lo, hi));
+                let _ = writeln!(
+                    s,
+                    "        VALUE {} {} MEETS {{",
+                    self.value_decl(i, j, "?x"),
+                    bound(lo, hi)
+                );
                 for &m in &value.meets {
                     let k = m as usize % var.values.len();
                     let _ = writeln!(s, "            {};", self.value_decl(i, k, "?y"));
@@ -200,10 +207,15 @@ impl Shape {
         }
         for sync in &self.syncs {
             let (v, j) = self.pick(sync.var, sync.value);
-            let _ = writeln!(s, "    SYNCHRONIZE C{v}.c{v} {{\n        VALUE {} {{", self.value_decl(v, j, "?x"));
+            let _ = writeln!(
+                s,
+                "    SYNCHRONIZE C{v}.c{v} {{\n        VALUE {} {{",
+                self.value_decl(v, j, "?x")
+            );
             for (n, &(tv, tj, rel)) in sync.targets.iter().enumerate() {
                 let (tv, tj) = self.pick(tv, tj);
-                let _ = writeln!(s, "            cd{n} C{tv}.c{tv}.{};", self.value_decl(tv, tj, "?z"));
+                let _ =
+                    writeln!(s, "            cd{n} C{tv}.c{tv}.{};", self.value_decl(tv, tj, "?z"));
                 let _ = writeln!(s, "            {} cd{n};", rel.ddl());
             }
             s.push_str("        }\n    }\n");
@@ -237,7 +249,13 @@ impl Shape {
         }
         for r in &self.relations {
             if let (Some(a), Some(b)) = (self.token_of(r.from), self.token_of(r.to)) {
-                let _ = writeln!(s, "    {} {} {};", Self::token_name(a.0, a.1), r.rel.ddl(), Self::token_name(b.0, b.1));
+                let _ = writeln!(
+                    s,
+                    "    {} {} {};",
+                    Self::token_name(a.0, a.1),
+                    r.rel.ddl(),
+                    Self::token_name(b.0, b.1)
+                );
             }
         }
         s.push_str("}\n");
@@ -257,7 +275,11 @@ impl Shape {
             let _ = writeln!(s, "        C{v} {{");
             for (k, tok) in tl.tokens.iter().enumerate() {
                 let (_, j) = self.pick(tl.var, tok.value);
-                let arg = if self.has_param(v, j) { format!("-{}", tok.arg.platinum()) } else { String::new() };
+                let arg = if self.has_param(v, j) {
+                    format!("-{}", tok.arg.platinum())
+                } else {
+                    String::new()
+                };
                 let _ = writeln!(
                     s,
                     "            token {} {}{{ V{j}{arg} [{}, {}] [{}, {}] }}",

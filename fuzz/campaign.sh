@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Runs the fuzz targets one after the other (default: all), RUNS inputs each
+# (default 1,000,000), nice'd, one job, 2 s and 2 GiB per input; prints for each
+# target the inputs run, the time, the peak memory and the findings. Logs go to
+# fuzz/logs/<target>.log (not committed). Seeds: run fuzz/seed.sh first.
+set -uo pipefail
+cd "$(dirname "$0")"
+runs=${RUNS:-1000000}
+targets=${*:-ddl pdl plan platinum network shapes}
+mkdir -p logs
+dict_of() {
+    case $1 in
+        platinum) echo dict/platinum.dict ;;
+        network) echo dict/network.dict ;;
+        *) echo dict/ddl.dict ;;
+    esac
+}
+for t in $targets; do
+    mkdir -p "corpus/$t" "artifacts/$t"
+    nice -n 10 cargo +nightly fuzz run "$t" -s none "corpus/$t" -- \
+        -dict="$(dict_of "$t")" -jobs=1 -workers=1 -runs="$runs" -timeout=2 \
+        -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 \
+        -artifact_prefix="artifacts/$t/" >"logs/$t.log" 2>&1
+    status=$?
+    done_line=$(grep -E '^Done [0-9]+ runs' "logs/$t.log" | tail -1)
+    peak=$(grep -E 'stat::peak_rss_mb' "logs/$t.log" | awk '{print $2}')
+    findings=$(ls "artifacts/$t" | wc -l)
+    echo "$t: status $status; ${done_line:-stopped early}; peak rss ${peak:-?} MB; artifacts $findings"
+done
