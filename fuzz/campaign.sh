@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # Runs the fuzz targets one after the other (default: all), RUNS inputs each
-# (default 1,000,000), nice'd, one job, 2 s and 2 GiB per input; prints for each
-# target the inputs run, the time, the peak memory and the findings. Logs go to
-# fuzz/logs/<target>.log (not committed). Seeds: run fuzz/seed.sh first.
+# (default 1,000,000) or for SECONDS each when that is set, nice'd, one job, 2 s
+# and 2 GiB per input; prints for each target the inputs run, the time, the peak
+# memory and the findings. Logs go to fuzz/logs/<target>.log (not committed).
+# Seeds: run fuzz/seed.sh first.
 set -uo pipefail
 cd "$(dirname "$0")"
 runs=${RUNS:-1000000}
+# SECONDS_EACH: a time budget per target instead (libFuzzer's -max_total_time)
 targets=${*:-ddl pdl plan platinum network shapes}
 mkdir -p logs
 dict_of() {
@@ -20,8 +22,11 @@ for t in $targets; do
     nice -n 10 cargo +nightly fuzz run "$t" -s none "corpus/$t" -- \
         -dict="$(dict_of "$t")" -jobs=1 -workers=1 -runs="$runs" -timeout=2 \
         -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1 \
-        -artifact_prefix="artifacts/$t/" >"logs/$t.log" 2>&1
+        -artifact_prefix="artifacts/$t/" ${SECONDS_EACH:+-max_total_time=$SECONDS_EACH} \
+        >"logs/$t.log" 2>&1
     status=$?
+    # with -jobs, libFuzzer writes the job's own output to fuzz-0.log
+    if [ -f fuzz-0.log ]; then cat fuzz-0.log >>"logs/$t.log" && rm fuzz-0.log; fi
     done_line=$(grep -E '^Done [0-9]+ runs' "logs/$t.log" | tail -1)
     peak=$(grep -E 'stat::peak_rss_mb' "logs/$t.log" | awk '{print $2}')
     findings=$(ls "artifacts/$t" | wc -l)
