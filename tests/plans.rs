@@ -697,6 +697,7 @@ mod round_trip {
                 duration,
                 controllable: if gap { None } else { controllable },
                 unallocated: gap,
+                joined: true,
                 origin: Origin::generated("token"),
             })
     }

@@ -72,7 +72,8 @@ pub fn load(paths: &[PathBuf], session: &mut Session) -> Loaded {
     }
     let unit_plans = check_language(&parsed, session, &mut loaded);
     loaded.domains = vec![None; loaded.hirs.len()];
-    for plan in unit_plans {
+    for mut plan in unit_plans {
+        session.report(plan::read_timelines(&mut plan));
         add_plan(plan, session, &mut loaded);
     }
     for id in platinum {

@@ -329,8 +329,9 @@ pub struct PlanTimeline {
     pub origin: Origin,
 }
 
-/// A token: its value holds from the end of the previous token of its timeline
-/// (time 0 for the first) to its end.
+/// A token: its value holds from its start to its end. A *joined* token starts where
+/// the previous token of its timeline ends (time 0 for the first); before a token that
+/// is not joined an unallocated interval may lie, as long as the constraints allow.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Token {
     /// The id as written (PLATINUm numbers; tgac names).
@@ -345,7 +346,15 @@ pub struct Token {
     /// Stated in the plan: `Some(false)` for `uncontrollable`/`<u>`, `Some(true)` for `<c>`.
     pub controllable: Option<bool>,
     pub unallocated: bool,
+    /// Starts where the previous token of its timeline ends (time 0 for the first);
+    /// false: its start is a time point of its own, after that end (`plan::read_timelines`).
+    #[serde(default = "joined_by_default")]
+    pub joined: bool,
     pub origin: Origin,
+}
+
+fn joined_by_default() -> bool {
+    true
 }
 
 impl Plan {

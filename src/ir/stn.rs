@@ -2,10 +2,13 @@
 //! requirement constraints and contingent durations, propagated to tightened bounds;
 //! an inconsistency is explained by the negative cycle that causes it.
 //!
-//! Time points are the origin `Z` (time 0) and the end of every token; the start of
-//! a token is the end of the previous token of its timeline, or `Z` for the first.
+//! Time points are the origin `Z` (time 0), the end of every token, and the start of
+//! every token the plan does not join to the token before it (a *free start*: an
+//! unallocated interval may lie before it); the start of a joined token is the end of
+//! the previous token of its timeline, or `Z` for the first.
 //! Constraints are `lb ≤ to − from ≤ ub`:
 //! - the end bound of a token (`Z → end`), and the horizon on the last end of a timeline;
+//! - `start − end of the previous token ≥ 0` for a free start (the timeline's order);
 //! - the duration of a controllable token (`start → end`), a requirement;
 //! - the duration of an uncontrollable token, a *contingent link*: the value's duration
 //!   in the domain when known, else the plan's; a tighter plan bound is also a requirement;
@@ -14,10 +17,13 @@
 //! [`Stn::propagate`] checks consistency (contingent links taken as requirements, so
 //! this is consistency, not controllability) with Bellman–Ford on the distance graph,
 //! then tightens the bounds with Johnson's reweighting and Dijkstra.
+//!
+//! This module knows only the IR: the network of a plan checked against its domain is
+//! built by the plan stage (`Stn::from_plan`, in `plan::network`), with the methods
+//! [`Stn::new`], [`Stn::add_token`], [`Stn::require`] and [`Stn::add_relations`].
 
 use crate::diagnostic::{CodeInfo, Diagnostic};
-use crate::ir::{Domain, Interval, Plan, TokenPoint};
-use crate::plan::ResolvedPlan;
+use crate::ir::{Interval, Plan, TokenPoint};
 use crate::source::Origin;
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
@@ -46,6 +52,10 @@ pub struct StnConstraint {
     pub token: Option<usize>,
     /// The plan relation this constraint comes from (index in `Plan::relations`).
     pub relation: Option<usize>,
+    /// `Some(token)` for `start of token − end of the token before it ≥ 0` (or
+    /// `start − time 0 ≥ 0` for a first token): the order of a timeline where an
+    /// unallocated interval may lie before `token` (see `docs/plans.md`).
+    pub gap: Option<usize>,
     /// How the source names `from` and `to` ("start of pm 8" where the point is also
     /// "end of pm 7").
     pub names: (String, String),
@@ -90,46 +100,42 @@ pub struct NegativeCycle {
     pub weight: i64,
 }
 
+impl Default for Stn {
+    fn default() -> Stn {
+        Stn::new()
+    }
+}
+
 impl Stn {
     pub const ZERO: PointId = 0;
 
-    /// The network of `plan`. With `resolved` and `domain`, uncontrollable tokens get
-    /// their value's duration as contingent bound and controllability is the
-    /// resolved one; without, the plan's own bounds and tags (observed timelines
-    /// uncontrollable) are used.
-    pub fn from_plan(plan: &Plan, resolved: Option<&ResolvedPlan>, domain: Option<&Domain>) -> Stn {
-        let mut stn = Stn {
+    /// An empty network: the origin alone.
+    pub fn new() -> Stn {
+        Stn {
             points: vec!["time 0".into()],
             constraints: Vec::new(),
             start_of: Vec::new(),
             end_of: Vec::new(),
-        };
-        for (i, tl) in plan.timelines.iter().enumerate() {
-            let mut prev = Stn::ZERO;
-            for k in 0..tl.tokens.len() {
-                let g = plan.token_index(i, k);
-                let controllable = match resolved {
-                    Some(r) => r.controllable[g],
-                    None => tl.tokens[k].controllable.unwrap_or(true) && !tl.external,
-                };
-                let contingent = (!controllable)
-                    .then(|| value_duration(resolved, domain, g).unwrap_or(tl.tokens[k].duration));
-                prev = stn.add_token(plan, g, prev, contingent);
-            }
-            if prev != Stn::ZERO {
-                let origin =
-                    Origin { span: plan.origin.span, what: format!("horizon {}", plan.horizon) };
-                stn.require(Stn::ZERO, prev, Interval::new(0, Some(plan.horizon)), origin, None);
-            }
         }
-        stn.add_relations(plan);
-        stn
+    }
+
+    /// A new time point named `name`.
+    pub fn add_point(&mut self, name: impl Into<String>) -> PointId {
+        self.points.push(name.into());
+        self.points.len() - 1
+    }
+
+    /// Declares the start and end points of the next token (global order).
+    pub fn add_token_points(&mut self, start: PointId, end: PointId) -> usize {
+        self.start_of.push(start);
+        self.end_of.push(end);
+        self.end_of.len() - 1
     }
 
     /// The end point of token `g` (starting at `start`), its end bound and its
     /// duration: a requirement, or a contingent link with bound `contingent` (plus
     /// the plan's bound as a requirement when it differs). Returns the end point.
-    fn add_token(
+    pub fn add_token(
         &mut self,
         plan: &Plan,
         g: usize,
@@ -139,10 +145,8 @@ impl Stn {
         let (tl, k) = plan.token_at(g).expect("a token of the plan");
         let token = &plan.timelines[tl].tokens[k];
         let name = token_name(plan, g);
-        let end = self.points.len();
-        self.points.push(format!("end of {name}"));
-        self.start_of.push(start);
-        self.end_of.push(end);
+        let end = self.add_point(format!("end of {name}"));
+        self.add_token_points(start, end);
         let origin = |what: String| Origin { span: token.origin.span, what };
         self.require(Stn::ZERO, end, token.end, origin(format!("end of {name}")), None);
         let what = format!("duration of {name}");
@@ -155,6 +159,7 @@ impl Stn {
                 origin: origin(format!("{what} (nature's)")),
                 token: Some(g),
                 relation: None,
+                gap: None,
                 names: (String::new(), self.points[end].clone()),
             });
             if bounds == token.duration {
@@ -165,7 +170,8 @@ impl Stn {
         end
     }
 
-    fn add_relations(&mut self, plan: &Plan) {
+    /// The point constraints of every relation of `plan`.
+    pub fn add_relations(&mut self, plan: &Plan) {
         for (ri, r) in plan.relations.iter().enumerate() {
             for c in &r.constraints {
                 let (Some(from), Some(to)) = (self.point(c.from), self.point(c.to)) else {
@@ -179,7 +185,8 @@ impl Stn {
         }
     }
 
-    fn require(
+    /// A requirement `bounds.lb ≤ to − from ≤ bounds.ub`.
+    pub fn require(
         &mut self,
         from: PointId,
         to: PointId,
@@ -196,6 +203,7 @@ impl Stn {
             origin,
             token,
             relation: None,
+            gap: None,
             names,
         });
     }
@@ -289,14 +297,6 @@ pub fn token_name(plan: &Plan, token: usize) -> String {
     } else {
         id.clone()
     }
-}
-
-fn value_duration(
-    resolved: Option<&ResolvedPlan>,
-    domain: Option<&Domain>,
-    token: usize,
-) -> Option<Interval> {
-    crate::plan::value_bound(domain?, resolved?, token)
 }
 
 /// Shortest distances from a virtual source joined to every point by 0-weight
@@ -431,11 +431,11 @@ impl Graph {
 }
 
 impl NegativeCycle {
-    /// The E0401 diagnostic: every constraint of the cycle labelled on its source.
-    pub fn diagnostic(&self, stn: &Stn) -> Diagnostic {
-        let edges = self.rotated(stn);
+    /// The constraints of the cycle, labelled on their sources (constraints of one
+    /// source share a label; `None`: no span), most telling first.
+    pub fn labels(&self, stn: &Stn) -> Vec<(Option<crate::source::Span>, String)> {
         let mut labels: Vec<(Option<crate::source::Span>, String)> = Vec::new();
-        for e in &edges {
+        for e in &self.rotated(stn) {
             let c = &stn.constraints[e.constraint];
             let edge = edge_text(c, e.upper);
             let text = if edge.starts_with(&c.origin.what) {
@@ -451,11 +451,22 @@ impl NegativeCycle {
                 None => labels.push((c.origin.span, text)),
             }
         }
+        labels
+    }
+
+    /// The cycle as text: "end of pm 1 ≥ 30, duration of pm 2 = 20, ...".
+    pub fn chain(&self, stn: &Stn) -> String {
+        let edges = self.rotated(stn);
         let chain: Vec<String> =
             edges.iter().map(|e| edge_text(&stn.constraints[e.constraint], e.upper)).collect();
+        chain.join(", ")
+    }
+
+    /// The E0401 diagnostic: every constraint of the cycle labelled on its source.
+    pub fn diagnostic(&self, stn: &Stn) -> Diagnostic {
         let mut d = Diagnostic::error("E0401", "the plan's temporal constraints cannot all hold");
         let mut primary = true;
-        for (span, text) in &labels {
+        for (span, text) in &self.labels(stn) {
             match span {
                 Some(s) if primary => {
                     d = d.at(*s, text.clone());
@@ -468,9 +479,12 @@ impl NegativeCycle {
         d.note(format!(
             "together they form a cycle of total weight {}: {}",
             self.weight,
-            chain.join(", ")
+            self.chain(stn)
         ))
-        .note("a token starts where the token listed before it on its timeline ends")
+        .note(
+            "a token joined to the one before it on its timeline starts where that one ends; \
+             another starts after it (docs/plans.md, timeline reading)",
+        )
         .help("widen one of these bounds or drop one of these relations")
     }
 }
@@ -496,8 +510,9 @@ fn edge_text(c: &StnConstraint, upper: bool) -> String {
 pub const CODES: &[CodeInfo] = &[CodeInfo {
     code: "E0401",
     title: "the plan's temporal constraints are inconsistent",
-    explanation: "The plan's time points (time 0 and the ends of all tokens; a token starts \
-                  where the previous one of its timeline ends) and its constraints (end bounds, \
+    explanation: "The plan's time points (time 0, the ends of all tokens, and the starts of \
+                  the tokens not joined to the one before them; a joined token starts where \
+                  the previous one of its timeline ends) and its constraints (end bounds, \
                   duration bounds, the horizon, the relations) have no solution, even with \
                   nature's durations chosen freely in their bounds. The constraints listed form \
                   a cycle whose bounds add up to a negative number: going around it, a time \

@@ -60,7 +60,9 @@ fn consistency(
     let stn = Stn::from_plan(plan, resolved, domain);
     match stn.propagate() {
         Ok(_) => Vec::new(),
-        Err(cycle) => vec![cycle.diagnostic(&stn)],
+        Err(cycle) => {
+            vec![super::forced_overlap(plan, &stn).unwrap_or_else(|| cycle.diagnostic(&stn))]
+        }
     }
 }
 
@@ -250,7 +252,7 @@ fn resolve_tokens(
             None => (None, Vec::new()),
         };
         complete &= value.is_some() || t.unallocated;
-        if let (Some((pv, pt)), Some(v)) = (prev, value) {
+        if let (Some((pv, pt)), Some(v), true) = (prev, value, t.joined) {
             transition(sv, (pv, pt), (v, t), diags);
         }
         prev = value.map(|v| (v, t));

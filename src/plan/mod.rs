@@ -11,9 +11,12 @@
 
 mod check;
 mod ids;
+mod network;
+mod overlap;
 mod platinum;
 pub mod platinum_lexer;
 mod relations;
+mod timelines;
 mod write_platinum;
 mod write_unit;
 
@@ -21,8 +24,10 @@ pub use check::{
     ResolvedPlan, check, check_alone, check_structure, resolve, split_value, value_bound,
 };
 pub use ids::{identifier, platinum_ids, unit_ids};
+pub use overlap::forced_overlap;
 pub use platinum::{is_platinum, read_platinum};
 pub use relations::{ddl_name, platinum_relations};
+pub use timelines::{read_timelines, with_gaps};
 pub use write_platinum::write_platinum;
 pub use write_unit::write_unit;
 
@@ -207,6 +212,30 @@ pub const CODES: &[CodeInfo] = &[
         explanation: "`tgac convert` translates one plan. A tgac file given to it must hold \
                       exactly one `PLAN name (DOMAIN d) { ... }` unit; split files with several \
                       plans, or give the file that holds the plan.",
+    },
+    CodeInfo {
+        code: "W0331",
+        title: "tokens read in the order of their MEETS chain, not as listed",
+        explanation: "When a plan joins tokens of one timeline by MEETS (or MET_BY) relations, \
+                      as PLATINUm's exports do, the timeline is read as these chains: a token \
+                      starts where the token its MEETS names ends, wherever the file lists it. \
+                      Chains (and tokens outside every chain) are ordered by the earliest start \
+                      the plan's constraints allow them. The warning gives the order read and \
+                      the order listed; PLATINUm's exporter of 2016 listed tokens out of their \
+                      order.",
+    },
+    CodeInfo {
+        code: "E0331",
+        title: "two tokens of one timeline must overlap",
+        explanation: "A timeline holds one value at a time, so its tokens follow one another. \
+                      The plan's own relations and bounds force the two tokens named to share \
+                      time: with the one ending before the other starts, or the other way \
+                      round, the constraints labelled cannot all hold (each note gives the \
+                      cycle of constraints that fails). No order of the timeline's tokens can \
+                      hold, so the plan is malformed — as PLATINUm's plans of 2016 are where \
+                      a token outside the timeline's MEETS chain (a fact the planner unified) \
+                      must hold while the chain moves on, or where two chains MEET one \
+                      successor. Drop or correct one of the relations.",
     },
 ];
 

@@ -33,7 +33,10 @@ pub fn read_platinum(
     let mut parser = Parser::new(file, text);
     let raw = parser.file();
     let mut diags = parser.diags;
-    let plan = build(raw, lib, &mut diags);
+    let mut plan = build(raw, lib, &mut diags);
+    if !has_errors(&diags) {
+        diags.extend(super::read_timelines(&mut plan));
+    }
     diags.sort_by_key(|d| d.primary_span().map(|s| s.start));
     if has_errors(&diags) { (None, diags) } else { (Some(plan), diags) }
 }
@@ -404,6 +407,7 @@ impl<'a> Parser<'a> {
             duration,
             controllable,
             unallocated,
+            joined: true,
             origin: Origin::new(span, format!("token {} of {timeline}", id.text)),
         })
     }

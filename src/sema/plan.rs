@@ -166,6 +166,7 @@ fn token(
         duration,
         controllable,
         unallocated: k.value.is_none(),
+        joined: true,
         origin: Origin::new(k.span, format!("token {}", k.id.text)),
     }
 }

@@ -57,6 +57,7 @@ pub fn tok(
         duration: dur,
         controllable,
         unallocated: value.is_empty(),
+        joined: true,
         origin: o(id),
     }
 }
