@@ -44,6 +44,13 @@ pub fn lower(
     plan: &Plan,
     opts: &Options,
 ) -> (Option<Network>, Vec<Diagnostic>) {
+    let gapped;
+    let plan = if plan.tokens().all(|(_, t)| t.joined) {
+        plan
+    } else {
+        gapped = explicit_gaps(plan);
+        &gapped
+    };
     match (opts.encoding, domain) {
         (Encoding::Paper, Some(d)) => paper::lower(d, plan, opts),
         (Encoding::Paper, None) => (
@@ -55,6 +62,14 @@ pub fn lower(
         ),
         (Encoding::Plan2tiga, d) => plan2tiga::lower(d, plan, opts),
     }
+}
+
+/// The plan with an unallocated token in every unallocated interval the timeline
+/// reading left (`plan::with_gaps`), its end bounded by the tightened start of the
+/// token after it, so that both encodings see timelines of joined tokens.
+fn explicit_gaps(plan: &Plan) -> Plan {
+    let tight = crate::ir::stn::Stn::from_plan(plan, None, None).propagate().ok();
+    crate::plan::with_gaps(plan, tight.as_ref().map(|t| t.start.as_slice()))
 }
 
 /// The plan seen against its domain.

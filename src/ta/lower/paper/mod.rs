@@ -96,20 +96,6 @@ pub fn lower(domain: &Domain, plan: &Plan, opts: &Options) -> (Option<Network>, 
         ));
         return (None, diags);
     }
-    for (i, t) in plan.tokens().map(|(_, t)| t).enumerate() {
-        if res.token_value[i].is_none() {
-            diags.push(at(
-                Diagnostic::error("E0503", format!("token `{}` is unallocated", t.id)).help(
-                    "the plan2tiga encoding (`--encoding plan2tiga`) accepts unallocated tokens",
-                ),
-                &t.origin,
-                "no value",
-            ));
-        }
-    }
-    if crate::diagnostic::has_errors(&diags) {
-        return (None, diags);
-    }
     let mut l = Lowering::new(domain, plan, res, opts);
     l.check_transitions();
     if crate::diagnostic::has_errors(&l.diags) {
@@ -158,8 +144,16 @@ impl<'a> Lowering<'a> {
         (g, &self.plan.timelines[tl].tokens[k])
     }
 
+    /// The value of token `k` of `tl`, or for an unallocated token the code of the
+    /// StateVar's `unallocated` location (one past the values, see [`Lowering::released`]).
     fn value_of(&self, tl: usize, k: usize) -> usize {
-        self.res.token_value[self.plan.token_index(tl, k)].expect("allocated")
+        self.res.token_value[self.plan.token_index(tl, k)]
+            .unwrap_or_else(|| self.sv(tl).values.len())
+    }
+
+    /// The value of token `k` of `tl`; `None` for an unallocated token.
+    fn allocated(&self, tl: usize, k: usize) -> Option<usize> {
+        self.res.token_value[self.plan.token_index(tl, k)]
     }
 
     fn sv(&self, tl: usize) -> &'a crate::ir::StateVar {
@@ -171,7 +165,9 @@ impl<'a> Lowering<'a> {
         for (tl, t) in self.plan.timelines.iter().enumerate() {
             let sv = self.sv(tl);
             for k in 1..t.tokens.len() {
-                let (a, b) = (self.value_of(tl, k - 1), self.value_of(tl, k));
+                let (Some(a), Some(b)) = (self.allocated(tl, k - 1), self.allocated(tl, k)) else {
+                    continue;
+                };
                 if a != b && !sv.values[a].successors.contains(&b) {
                     self.diags.push(at(
                         Diagnostic::error(
@@ -380,8 +376,10 @@ impl<'a> Lowering<'a> {
             let (_, k) = self.plan.token_at(g).expect("token");
             let sv = self.sv(tl);
             let whole = !self.stutters(tl, k) && !self.stutters(tl, k + 1);
-            let dom =
-                if whole { sv.values[self.value_of(tl, k)].duration } else { Interval::ANY_NONNEG };
+            let dom = match self.allocated(tl, k) {
+                Some(v) if whole => sv.values[v].duration,
+                _ => Interval::ANY_NONNEG,
+            };
             let o = Origin { span: tok.origin.span, what: format!("bounds of token {}", tok.id) };
             // what the previous end (held by its own bounds) and the domain already imply
             let prev = (k > 0).then(|| self.plan.timelines[tl].tokens[k - 1].end);
@@ -544,8 +542,7 @@ impl<'a> Lowering<'a> {
     fn domain_duration(&self, tl: usize, k: usize) -> (i64, Option<i64>) {
         let n = self.plan.timelines[tl].tokens.len();
         let (mut lb, mut ub) = (0, None::<i64>);
-        if !self.stutters(tl, k) {
-            let a = self.value_of(tl, k);
+        if let (false, Some(a)) = (self.stutters(tl, k), self.allocated(tl, k)) {
             let dom = self.sv(tl).values[a].duration;
             // the value changes at its end, or the state variable is released there
             if k + 1 == n || !self.stutters(tl, k + 1) {
@@ -595,9 +592,9 @@ impl<'a> Lowering<'a> {
             let value_changes = k + 1 < n && !self.stutters(tl, k + 1);
             // the last token's end releases the state variable: it leaves its value
             let sv_moves = value_changes || k + 1 == n;
-            if !controllable && sv_moves {
+            if let (false, true, Some(v)) = (controllable, sv_moves, self.allocated(tl, k)) {
                 // nature's own bound, also on the violating edges that skip the StateVar
-                let dom = self.sv(tl).values[self.value_of(tl, k)].duration;
+                let dom = self.sv(tl).values[v].duration;
                 let sc = t.sv_clock;
                 if !base.guard.clocks.iter().any(|c| c.clock == sc && c.constant >= dom.lb) {
                     push_lb(&mut base.guard, sc, dom.lb);
@@ -631,7 +628,7 @@ impl<'a> Lowering<'a> {
             if value_changes {
                 good.sync =
                     Some(SyncLabel { channel: self.go_channel(tl, k + 1), dir: SyncDir::Send });
-            } else if k + 1 == n {
+            } else if k + 1 == n && self.allocated(tl, k).is_some() {
                 good.sync =
                     Some(SyncLabel { channel: self.release_channel(tl), dir: SyncDir::Send });
             }
@@ -714,7 +711,12 @@ impl<'a> Lowering<'a> {
         c
     }
 
+    /// The channel on which token `k` of `tl` begins: `go_<sv>_<value>`, or the
+    /// release channel for an unallocated token (the StateVar leaves its value).
     fn go_channel(&mut self, tl: usize, k: usize) -> ChanId {
+        if self.allocated(tl, k).is_none() {
+            return self.release_channel(tl);
+        }
         let key = (self.res.timeline_sv[tl], self.value_of(tl, k));
         if let Some(&c) = self.go.get(&key) {
             return c;
@@ -753,6 +755,29 @@ impl<'a> Lowering<'a> {
         self.domain.state_vars[sv_id].values.len() as i64
     }
 
+    /// The values the state variable of `tl` leaves for its `released` location (a
+    /// token followed by an unallocated one, or the last token), and the values it
+    /// takes from there with who decides (the tokens after unallocated ones, the
+    /// controller unless the unallocated token is nature's).
+    fn unallocated_edges(&self, tl: usize) -> (Vec<usize>, Vec<(usize, bool)>) {
+        let n = self.plan.timelines[tl].tokens.len();
+        let (mut into, mut out_of) = (Vec::new(), Vec::new());
+        for k in 0..n {
+            let next = (k + 1 < n).then(|| self.allocated(tl, k + 1));
+            match (self.allocated(tl, k), next) {
+                (Some(a), None | Some(None)) if !into.contains(&a) => into.push(a),
+                (None, Some(Some(b))) => {
+                    let owner = self.res.token_controllable[self.plan.token_index(tl, k)];
+                    if !out_of.contains(&(b, owner)) {
+                        out_of.push((b, owner));
+                    }
+                }
+                _ => {}
+            }
+        }
+        (into, out_of)
+    }
+
     fn state_vars(&mut self) {
         for tl in 0..self.plan.timelines.len() {
             if self.plan.timelines[tl].tokens.is_empty() {
@@ -777,9 +802,11 @@ impl<'a> Lowering<'a> {
                 aut.add_location(ident(&v.name), inv.unwrap_or_default(), v.origin.clone());
             }
             aut.initial = self.value_of(tl, 0);
-            // after the last token the timeline is no longer planned: the state variable
-            // leaves the last value (its duration respected, as on the other edges out of
-            // it) for a location without invariant, so time is not blocked afterwards
+            // after the last token, and in an unallocated interval, the plan holds no value
+            // of the state variable: it leaves its value (the value's duration respected,
+            // as on the other edges out of it) for a location without invariant, so time
+            // is not blocked, and leaves that location for the value of the token after
+            // the interval when the interval's owner ends it (docs/encoding.md)
             let mut name = "released".to_string();
             while sv.values.iter().any(|v| ident(&v.name) == name) {
                 name.push('_');
@@ -787,21 +814,33 @@ impl<'a> Lowering<'a> {
             let released = aut.add_location(
                 name,
                 Vec::new(),
-                Origin::generated(format!("{} no longer planned", sv.qualified_name())),
+                Origin::generated(format!(
+                    "{} holds no planned value (unallocated, or after the plan)",
+                    sv.qualified_name()
+                )),
             );
+            let (into, out_of) = self.unallocated_edges(tl);
             if let Some(&ch) = self.release.get(&sv_id) {
-                let n = self.plan.timelines[tl].tokens.len();
-                let a = self.value_of(tl, n - 1);
-                let v = &sv.values[a];
-                let mut e = Edge::new(
-                    a,
-                    released,
-                    self.sv_value_controllable(tl, a),
-                    Origin { span: v.origin.span, what: format!("{} → released", v.name) },
-                );
-                push_lb(&mut e.guard, clock, v.duration.lb);
+                for a in into {
+                    let v = &sv.values[a];
+                    let mut e = Edge::new(
+                        a,
+                        released,
+                        self.sv_value_controllable(tl, a),
+                        Origin { span: v.origin.span, what: format!("{} → released", v.name) },
+                    );
+                    push_lb(&mut e.guard, clock, v.duration.lb);
+                    e.sync = Some(SyncLabel { channel: ch, dir: SyncDir::Receive });
+                    e.updates.push((var, Expr::Int(self.released(sv_id))));
+                    aut.edges.push(e);
+                }
+            }
+            for (b, controllable) in out_of {
+                let Some(&ch) = self.go.get(&(sv_id, b)) else { continue };
+                let what = format!("released → {}", sv.values[b].name);
+                let mut e = Edge::new(released, b, controllable, Origin::generated(what));
                 e.sync = Some(SyncLabel { channel: ch, dir: SyncDir::Receive });
-                e.updates.push((var, Expr::Int(self.released(sv_id))));
+                e.updates.push((var, Expr::Int(b as i64)));
                 aut.edges.push(e);
             }
             for (a, v) in sv.values.iter().enumerate() {
