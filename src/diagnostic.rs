@@ -119,8 +119,19 @@ pub const CODES: &[CodeInfo] = &[
     CodeInfo {
         code: "E0001",
         title: "cannot read input file",
-        explanation: "A file named on the command line could not be read (missing, not readable, \
-                      or not UTF-8). Check the path.",
+        explanation: "A file named on the command line could not be read (missing, or not \
+                      readable). Check the path. (A file that is not UTF-8 is read all the same, \
+                      with W0001.)",
+    },
+    CodeInfo {
+        code: "W0001",
+        title: "input file is not UTF-8",
+        explanation: "tgac reads its inputs as UTF-8. A byte that is not part of valid UTF-8 (a \
+                      file saved in Latin-1 or Windows-1252, as some PLATINUm domains are, with \
+                      accented letters in comments) is read as the Latin-1 character of its \
+                      value (0xE8 is `è`), so the file is read as PLATINUm reads it. The \
+                      warning points at the first such byte and counts them; save the file as \
+                      UTF-8 to silence it.",
     },
     CodeInfo {
         code: "E0002",

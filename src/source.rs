@@ -43,6 +43,23 @@ impl Span {
     }
 }
 
+/// The text of a file's bytes: UTF-8 where they are UTF-8, and every other byte read
+/// as Latin-1 (the byte's value as the code point: `0xE8` is `è`), as PLATINUm reads
+/// its files. The second value is the offset in the text of the character the first
+/// non-UTF-8 byte became, `None` when the file is UTF-8 throughout.
+pub fn decode(bytes: &[u8]) -> (String, Option<usize>) {
+    let mut text = String::with_capacity(bytes.len());
+    let mut first_bad = None;
+    for chunk in bytes.utf8_chunks() {
+        text.push_str(chunk.valid());
+        for &b in chunk.invalid() {
+            first_bad.get_or_insert(text.len());
+            text.push(char::from(b));
+        }
+    }
+    (text, first_bad)
+}
+
 /// One loaded file: its name as given by the user, its text and a line index.
 #[derive(Clone, Debug)]
 pub struct SourceFile {
@@ -124,6 +141,17 @@ impl Origin {
     /// A thing made by the compiler with no single source place.
     pub fn generated(what: impl Into<String>) -> Origin {
         Origin { span: None, what: what.into() }
+    }
+}
+
+#[cfg(test)]
+mod decode_tests {
+    #[test]
+    fn latin1_bytes_become_their_code_points() {
+        assert_eq!(super::decode("abc é".as_bytes()), ("abc é".to_string(), None));
+        let (text, bad) = super::decode(b"// caf\xe9 ok \xe0\nx");
+        assert_eq!(text, "// café ok à\nx");
+        assert_eq!(bad, Some(7));
     }
 }
 

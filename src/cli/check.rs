@@ -26,13 +26,10 @@ pub fn sort_by_place(diags: &mut [crate::diagnostic::Diagnostic]) {
 pub fn load_and_parse(files: &[PathBuf], session: &mut Session) -> Vec<(FileId, ast::File)> {
     let mut parsed = Vec::new();
     for path in files {
-        match super::io::read_source(&mut session.sources, path) {
-            Ok(id) => {
-                let (file, diags) = syntax::parse(id, &session.sources.get(id).text);
-                session.report(diags);
-                parsed.push((id, file));
-            }
-            Err(d) => session.report([d]),
+        if let Some(id) = super::io::read_source(session, path) {
+            let (file, diags) = syntax::parse(id, &session.sources.get(id).text);
+            session.report(diags);
+            parsed.push((id, file));
         }
     }
     parsed

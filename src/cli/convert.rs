@@ -39,10 +39,7 @@ pub enum Syntax {
 }
 
 pub fn run(args: Args, session: &mut Session) {
-    let file = match super::io::read_source(&mut session.sources, &args.input) {
-        Ok(f) => f,
-        Err(d) => return session.report([d]),
-    };
+    let Some(file) = super::io::read_source(session, &args.input) else { return };
     let text = session.sources.get(file).text.clone();
     let (plan, from) = if plan::is_platinum(&text) {
         (read_platinum(file, &text, session), Syntax::Platinum)

@@ -115,13 +115,7 @@ fn to_json<T: serde::Serialize>(v: &T) -> String {
 
 fn tokens(files: &[PathBuf], session: &mut Session) {
     for path in files {
-        let id = match super::io::read_source(&mut session.sources, path) {
-            Ok(id) => id,
-            Err(d) => {
-                session.report([d]);
-                continue;
-            }
-        };
+        let Some(id) = super::io::read_source(session, path) else { continue };
         let file = session.sources.get(id);
         let (toks, diags) = lexer::lex(id, &file.text);
         for (l, tok, r) in toks {

@@ -2,15 +2,44 @@
 //! never over an input.
 
 use crate::diagnostic::Diagnostic;
-use crate::source::{FileId, SourceMap};
+use super::Session;
+use crate::source::{FileId, SourceMap, Span};
 use std::path::{Path, PathBuf};
 
-/// Reads a UTF-8 file into the source map, named by its path as given.
-pub fn read_source(sources: &mut SourceMap, path: &Path) -> Result<FileId, Diagnostic> {
-    let text = std::fs::read_to_string(path).map_err(|e| {
-        Diagnostic::error("E0001", format!("cannot read `{}`: {e}", path.display()))
-    })?;
-    Ok(sources.add(path.display().to_string(), text))
+/// Reads a file into the session's source map, named by its path as given. Bytes that
+/// are not UTF-8 are read as Latin-1 ([`crate::source::decode`]), with W0001 at the
+/// first one; a file that cannot be read at all is E0001. Diagnostics are reported.
+pub fn read_source(session: &mut Session, path: &Path) -> Option<FileId> {
+    let bytes = match std::fs::read(path) {
+        Ok(b) => b,
+        Err(e) => {
+            let d = Diagnostic::error("E0001", format!("cannot read `{}`: {e}", path.display()));
+            session.report([d]);
+            return None;
+        }
+    };
+    let (text, first_bad) = crate::source::decode(&bytes);
+    let id = session.sources.add(path.display().to_string(), text);
+    if let Some(at) = first_bad {
+        session.report([not_utf8(&session.sources, id, at, &bytes)]);
+    }
+    Some(id)
+}
+
+/// W0001 at the character the first non-UTF-8 byte became.
+fn not_utf8(sources: &SourceMap, id: FileId, at: usize, bytes: &[u8]) -> Diagnostic {
+    let file = sources.get(id);
+    let ch = file.text[at..].chars().next().unwrap_or(' ');
+    let (line, col) = file.line_col(at);
+    let byte = ch as u32;
+    let count = bytes.utf8_chunks().map(|c| c.invalid().len()).sum::<usize>();
+    Diagnostic::warning(
+        "W0001",
+        format!("`{}` is not UTF-8: byte 0x{byte:02X} at {line}:{col} read as Latin-1 `{ch}`", file.name),
+    )
+    .at(Span::new(id, at, at + ch.len_utf8()), format!("byte 0x{byte:02X}"))
+    .note(format!("{count} byte(s) of the file are not UTF-8; each is read as the Latin-1 character of its value"))
+    .help("save the file as UTF-8 to silence this warning")
 }
 
 /// Writes `bytes` to `path` through a temporary file in the same directory and a

@@ -90,10 +90,7 @@ pub fn load(paths: &[PathBuf], session: &mut Session) -> Loaded {
 fn read_all(paths: &[PathBuf], session: &mut Session) -> Vec<FileId> {
     let mut ids = Vec::new();
     for path in paths {
-        match super::io::read_source(&mut session.sources, path) {
-            Ok(id) => ids.push(id),
-            Err(d) => session.report([d]),
-        }
+        ids.extend(super::io::read_source(session, path));
     }
     ids
 }
