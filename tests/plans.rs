@@ -376,10 +376,12 @@ fn corpus_plans_read_round_trip_and_check() {
         report.push(format!("{name}: {codes:?}"));
         eprintln!("{name}: {}", render_terminal(&diags, &sources, true));
         // Errore names token pm 10, which does not exist; every other plan reads and,
-        // checked on its own, is consistent except four of the GOAC plans (see below).
+        // checked on its own, is consistent except four of the GOAC plans, whose
+        // RobotBase token 0 lies outside the MEETS chain that orders the timeline
+        // (W0331) and must overlap it (E0331; see below).
         let expected: &[&str] = match name.as_str() {
             "Errore.plan" => &["E0306"],
-            n if n.starts_with("2016") && !n.contains("180149") => &["E0401"],
+            n if n.starts_with("2016") && !n.contains("180149") => &["W0331", "E0331"],
             _ => &[],
         };
         assert_eq!(codes, expected, "{name}");
@@ -496,11 +498,20 @@ fn corpus_goac_plans_against_the_goac_domain() {
         let (_, _, all) = run(&name, &text, Some(&goac(20, true)));
         let warned: Vec<&str> =
             all.iter().filter(|d| !d.is_error()).map(|d| d.message.as_str()).collect();
-        let repeated = if sound { "`PointingAt` follows itself" } else { "`At` follows itself" };
-        assert!(warned.len() == 1 && warned[0].starts_with(repeated), "{name}: {warned:?}");
+        if sound {
+            // Platine 20 (a `PointingAt` outside the chain 1, 22, 21) is read before the
+            // chain, an unallocated interval between: no value follows itself
+            assert!(warned.is_empty(), "{name}: {warned:?}");
+        } else {
+            // read in the order of the MEETS chain, token 0 (a second `At`) last
+            assert!(
+                warned.len() == 1 && warned[0].contains("MEETS chains: 16, 22,"),
+                "{name}: {warned:?}"
+            );
+        }
         assert_eq!(
             errors(&goac(20, true)),
-            if sound { vec![] } else { vec!["E0401".to_string()] },
+            if sound { vec![] } else { vec!["E0331".to_string()] },
             "{name}"
         );
         assert_eq!(errors(&goac(0, true)), vec!["E0325".to_string()], "{name}");
@@ -770,6 +781,8 @@ mod round_trip {
                     |i: usize| p.token_at(i).is_some_and(|(tl, _)| p.timelines[tl].external);
                 rels.sort_by_key(|r| observed(r.reference) && r.target.is_none_or(observed));
                 p.relations = rels;
+                // the plan as the reader leaves it: timelines read (order, joins)
+                let _ = plan::read_timelines(&mut p);
                 p
             })
     }

@@ -1,8 +1,8 @@
 //! Reading inputs and writing outputs atomically (temporary file, then rename),
 //! never over an input.
 
-use crate::diagnostic::Diagnostic;
 use super::Session;
+use crate::diagnostic::Diagnostic;
 use crate::source::{FileId, SourceMap, Span};
 use std::path::{Path, PathBuf};
 

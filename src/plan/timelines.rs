@@ -1,19 +1,24 @@
 //! Timeline reading: the order of a timeline's tokens and where each one starts.
 //!
 //! A plan file says in one of two ways that a token starts where another ends:
-//! - *chained* (PLATINUm's exports, 2016 and the grid plans of 2018+): the relations
-//!   join tokens of one timeline by `MEETS` (or `MET_BY`). A timeline is then read as
-//!   its MEETS chains; a token no chain joins to a predecessor — the first of each
-//!   chain, a token outside every chain, the first token of the timeline — may start
-//!   after the token before it ends (after time 0 for the first): an unallocated
-//!   interval lies between, as long as the relations decide. Chains are ordered by the
-//!   earliest start of their first token that the plan's constraints allow (then by
-//!   listing); W0331 says when this order is not the one listed.
-//! - *listed* (the plan2tiga examples and hand-written plans; a plan relates no two
-//!   tokens of one timeline by MEETS): tokens follow one another as listed, each one
-//!   starting where the one before it ends, the first at time 0 — unless a `MEETS` or
-//!   `MET_BY` relation joins the first token's start to the end of a token of another
-//!   timeline, which then decides it. Gaps are written as `unallocated` tokens.
+//! - by relations: `MEETS` (or `MET_BY`) between two tokens of one timeline, as
+//!   PLATINUm's exports write every join (the 2016 GOAC plans and the grid plans). A
+//!   timeline with such relations is read as its MEETS chains: a token starts where the
+//!   token its MEETS names ends, wherever it is listed. A token no chain joins to a
+//!   predecessor (the first of a chain, a token outside every chain) may start after
+//!   the token before it ends: an unallocated interval lies between, as long as the
+//!   relations decide. Chains are ordered by the earliest start of their first token
+//!   that the plan's constraints allow (then by listing); W0331 says when this order is
+//!   not the one listed.
+//! - by listing (the plan2tiga examples, hand-written plans, PLATINUm's current
+//!   exporter, which leaves out MEETS within a timeline): a timeline without such
+//!   relations is read in its listing order, each token starting where the one listed
+//!   before it ends. Gaps are written as `unallocated` tokens.
+//!
+//! The first token of a timeline starts at time 0 — unless the plan writes its joins
+//! (it has a MEETS within some timeline: then a start at 0 would be written too, and
+//! is not), or a `MEETS`/`MET_BY` relation joins the first token's start to the end of a
+//! token of another timeline; then an unallocated interval may lie before it.
 //!
 //! [`read_timelines`] applies this to a plan (both syntaxes), setting
 //! [`Token::joined`](crate::ir::Token::joined) and reordering tokens;
@@ -30,31 +35,26 @@ use crate::source::Origin;
 /// listing's. Relations are renumbered with the tokens.
 pub fn read_timelines(plan: &mut Plan) -> Vec<Diagnostic> {
     let links = same_timeline_links(plan);
+    let writes_joins = links.iter().any(|l| !l.is_empty());
+    let chains: Vec<Vec<Vec<usize>>> = (0..plan.timelines.len())
+        .map(|tl| chains(plan.timelines[tl].tokens.len(), &links[tl]))
+        .collect();
+    let starts = if writes_joins { earliest_starts(plan, &chains) } else { None };
     let mut diags = Vec::new();
-    let orders: Vec<Vec<(usize, bool)>> = if links.iter().all(Vec::is_empty) {
-        (0..plan.timelines.len()).map(|tl| listed_order(plan, tl)).collect()
-    } else {
-        let chains: Vec<Vec<Vec<usize>>> = (0..plan.timelines.len())
-            .map(|tl| chains(plan.timelines[tl].tokens.len(), &links[tl]))
-            .collect();
-        let starts = earliest_starts(plan, &chains);
-        chains
-            .into_iter()
-            .enumerate()
-            .map(|(tl, mut cs)| {
-                let key = |c: &Vec<usize>| (starts.as_ref().map(|s| s[tl][c[0]]), c[0]);
-                cs.sort_by_key(key);
-                let order: Vec<(usize, bool)> = cs
-                    .iter()
-                    .flat_map(|c| c.iter().enumerate().map(|(i, &k)| (k, i > 0)))
-                    .collect();
-                if order.iter().enumerate().any(|(i, (k, _))| i != *k) {
-                    diags.push(disagreement(plan, tl, &order));
-                }
-                order
-            })
-            .collect()
-    };
+    let mut orders = Vec::new();
+    for (tl, mut cs) in chains.into_iter().enumerate() {
+        if links[tl].is_empty() {
+            orders.push(listed_order(plan, tl, writes_joins));
+            continue;
+        }
+        cs.sort_by_key(|c| (starts.as_ref().map(|s| s[tl][c[0]]), c[0]));
+        let order: Vec<(usize, bool)> =
+            cs.iter().flat_map(|c| c.iter().enumerate().map(|(i, &k)| (k, i > 0))).collect();
+        if order.iter().enumerate().any(|(i, (k, _))| i != *k) {
+            diags.push(disagreement(plan, tl, &order));
+        }
+        orders.push(order);
+    }
     *plan = reordered(plan, &orders);
     diags
 }
@@ -119,18 +119,20 @@ fn reaches(succ: &[Option<usize>], from: usize, to: usize) -> bool {
     }
 }
 
-/// Listing order; every token joined, the first to time 0 unless a MEETS/MET_BY
-/// relation with a token of another timeline decides its start.
-fn listed_order(plan: &Plan, tl: usize) -> Vec<(usize, bool)> {
+/// Listing order; every token joined, the first to time 0 unless the plan writes its
+/// joins (`free_first`) or a MEETS/MET_BY relation with a token of another timeline
+/// decides its start.
+fn listed_order(plan: &Plan, tl: usize, free_first: bool) -> Vec<(usize, bool)> {
     let n = plan.timelines[tl].tokens.len();
     let first = (n > 0).then(|| plan.token_index(tl, 0));
-    let decided = first.is_some_and(|f| {
-        plan.relations.iter().any(|r| match RelationLibrary::normalise(&r.name).as_str() {
-            "meets" => r.target == Some(f),
-            "met-by" => r.reference == f && r.target.is_some(),
-            _ => false,
-        })
-    });
+    let decided = free_first
+        || first.is_some_and(|f| {
+            plan.relations.iter().any(|r| match RelationLibrary::normalise(&r.name).as_str() {
+                "meets" => r.target == Some(f),
+                "met-by" => r.reference == f && r.target.is_some(),
+                _ => false,
+            })
+        });
     (0..n).map(|k| (k, k > 0 || !decided)).collect()
 }
 
