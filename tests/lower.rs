@@ -129,10 +129,11 @@ fn lowering_codes() {
     let mut p = stnu_plan("x", 2);
     p.timelines[0].tokens[1].value = "Flying".into();
     assert!(codes(&p, &plain).contains(&"E0502".into()));
+    // E0503 is no longer emitted: an unallocated token lowers (see `unallocated_intervals`)
     let mut p = stnu_plan("x", 2);
     p.timelines[0].tokens[1].value.clear();
     p.timelines[0].tokens[1].unallocated = true;
-    assert!(codes(&p, &plain).contains(&"E0503".into()));
+    assert!(codes(&p, &plain).is_empty());
     let mut p = stnu_plan("x", 2);
     p.timelines[0].tokens[0].value = "Done".into();
     p.timelines[0].tokens[1].value = "Busy".into();
@@ -648,4 +649,69 @@ fn during_rel() -> tgac::ir::Relation {
         Some(1),
         vec![pc(Start(1), Start(0), iv(0, None)), pc(End(0), End(1), iv(0, None))],
     )
+}
+
+/// A PLATINUm plan over the STNU domain whose `Work` timeline starts late: `c` (nature's
+/// `Busy`, [1, 3]) must start when `b` ends, at 2 (`BEFORE [0, 0]`), so an unallocated
+/// interval of the controller's lies before it. `END` is `c`'s end bound.
+fn late_work(end: &str) -> String {
+    format!(
+        "horizon = 10
+plan {{
+  timelines {{
+    Work {{ token 1 uncontrollable {{ Busy {end} [1, 3] }} token 2 {{ Done [10, 10] [0, 10] }} }}
+    Exec {{ token 1 {{ Wait [2, 2] [2, 2] }} token 2 {{ Fired [10, 10] [0, 10] }} }}
+  }}
+  relations {{
+    Work 1 MEETS Work 2
+    Exec 1 MEETS Exec 2
+    Exec 1 BEFORE [0, 0] Work 1
+  }}
+}}"
+    )
+}
+
+/// Unallocated intervals in both encodings, each case checked by hand:
+/// - `c` may end in [3, 5]: it starts at 2 and nature takes 1 to 3: controllable;
+/// - `c` must end in [3, 4]: nature may take 3 and end at 5: not controllable in the
+///   paper encoding (nature's bounds are requirements there); the plan2tiga encoding,
+///   which makes them guards of nature's own edges, builds it too;
+/// - an explicit `unallocated` token between two values lowers in the paper encoding
+///   (E0503 before): the controller ends the gap in [4, 6], then `Done`.
+#[test]
+fn unallocated_intervals() {
+    use tgac::solver::game::Verdict;
+    let d = stnu_domain();
+    let read = |text: &str| {
+        let (p, diags) = tgac::plan::read_platinum(
+            tgac::source::FileId(0),
+            text,
+            &tgac::sema::standard_library().0,
+        );
+        assert!(!tgac::diagnostic::has_errors(&diags), "{diags:#?}");
+        let p = p.expect("a plan");
+        assert!(tgac::plan::check(&p, &d).is_empty(), "{:#?}", tgac::plan::check(&p, &d));
+        p
+    };
+    let wide = read(&late_work("[3, 5]"));
+    assert!(!wide.timelines[0].tokens[0].joined, "Work's first token starts late");
+    let net = paper(&d, &wide);
+    assert!(net.automata.iter().any(|a| a.locations.iter().any(|l| l.name.starts_with("t0_gap"))));
+    assert_eq!(verdict(&net), Verdict::Controllable);
+    let narrow = read(&late_work("[3, 4]"));
+    assert_eq!(verdict(&paper(&d, &narrow)), Verdict::NotControllable);
+    let opts = Options { encoding: Encoding::Plan2tiga, ..Options::default() };
+    let (t2p, diags) = lower::lower(Some(&d), &narrow, &opts);
+    assert!(!tgac::diagnostic::has_errors(&diags), "{diags:#?}");
+    let t2p = t2p.expect("plan2tiga network");
+    let work = t2p.automata.iter().find(|a| a.name == "Work").expect("Work's process");
+    let names: Vec<&str> = work.locations.iter().map(|l| l.name.as_str()).collect();
+    assert_eq!(names, ["start", "Workgap_1", "Work1", "Work2", "finish"]);
+    let explicit = read(
+        "horizon = 10
+plan { timelines {
+  Work { token 1 uncontrollable { Busy [1, 3] [1, 3] } unallocated 2 { [4, 6] } token 3 { Done [10, 10] [0, 10] } }
+  Exec { token 1 { Wait [2, 2] [2, 2] } token 2 { Fired [10, 10] [0, 10] } } } }",
+    );
+    assert_eq!(verdict(&paper(&d, &explicit)), Verdict::Controllable);
 }
