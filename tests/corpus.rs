@@ -82,8 +82,9 @@ fn cases(corpus: &Path) -> Vec<Case> {
 /// The plans: the hand-written examples have no domain and are checked alone
 /// (`Errore` names a token that does not exist); the GOAC plans are built with the
 /// 2-picture, 20 s flexibility domain, whose durations they fit. Four of the five are
-/// inconsistent as written (a token listed among others on RobotBase must last 111 but
-/// sits between two tokens that MEETS joins): E0401, with the cycle.
+/// malformed as written: RobotBase token 0 (an `At` outside the timeline's MEETS
+/// chain) must overlap the chain, E0331. The grid plans are built with their own
+/// domains (see [`grid_cases`]).
 fn plan_cases(corpus: &Path) -> Vec<Case> {
     let plans = corpus.join("platinum/plans");
     let mut cases = Vec::new();
@@ -106,13 +107,49 @@ fn plan_cases(corpus: &Path) -> Vec<Case> {
         let expect = if name.starts_with("20160524_180149") {
             Expect::Builds
         } else {
-            Expect::Fails("E0401")
+            Expect::Fails("E0331")
         };
         let files = vec![domain.clone(), p];
         if matches!(expect, Expect::Builds) {
             cases.extend(solve_cases(&name, &files));
         }
         cases.push(Case { name, files, check: Check::Cli(expect) });
+    }
+    cases.extend(grid_cases(corpus));
+    cases
+}
+
+/// The grid cells that the zone solver decides within the state bound, with the
+/// verdict (docs/plans.md has the measurements of every cell). With the paper's
+/// uncontrollable activities: one picture with no flexibility is controllable; with
+/// 10 s or 20 s, a Communicating that nature stretches can end after the visibility
+/// window closes.
+const GRID_VERDICTS: &[(&str, &str)] =
+    &[("goac_1p_1w_0f.plan", "controllable"), ("goac_1p_1w_10f.plan", "not controllable")];
+
+/// The 15 grid plans, as PLATINUm wrote them (the observation's only token and, for 2+
+/// pictures, the mission's first token start after 0), each built over the domain it
+/// was planned with; the cells of [`GRID_VERDICTS`] solved too.
+fn grid_cases(corpus: &Path) -> Vec<Case> {
+    let plans = corpus.join("platinum/plans/grid");
+    let mut cases = Vec::new();
+    for p in files_in(&plans, "plan") {
+        let name = file_name(&p);
+        let Some((n, f)) = name
+            .strip_prefix("goac_")
+            .and_then(|r| r.strip_suffix("f.plan"))
+            .and_then(|r| r.split_once("p_1w_"))
+        else {
+            continue;
+        };
+        let dom = format!("platinum/goac/dom/GOAC-Domain-PM3-controll{n}_{f}flex.ddl");
+        let files = vec![corpus.join(dom), p.clone()];
+        if let Some((_, verdict)) = GRID_VERDICTS.iter().find(|(c, _)| *c == name) {
+            let args: &[&str] = &["--uncontrollable", PAPER_UNCONTROLLABLE];
+            let check = Check::Solves { args, verdict };
+            cases.push(Case { name: format!("{name} solve"), files: files.clone(), check });
+        }
+        cases.push(Case { name, files, check: Check::Cli(Expect::Builds) });
     }
     cases
 }

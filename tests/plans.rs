@@ -931,3 +931,34 @@ fn a_plan_alone_builds_and_solves_with_plan2tiga() {
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+// ---------------------------------------------------------- files that are not UTF-8
+
+/// A plan whose comment is Latin-1 (`é` as the byte 0xE9, as in PLATINUm's domains) is
+/// read, with W0001 at the first such byte (line 1, column 10), and checks clean.
+#[test]
+fn latin1_files_are_read_with_a_warning() {
+    let dir = std::env::temp_dir().join(format!("tgac-latin1-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("latin1.plan");
+    let mut bytes = b"# la donn\xe9e s\xfbre\nhorizon = 10\n".to_vec();
+    bytes.extend_from_slice(b"plan { timelines { pm { token 1 { earth [10, 10] [10, 10] } } } }\n");
+    std::fs::write(&path, &bytes).unwrap();
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_tgac"))
+        .args(["--error-format", "json", "check"])
+        .arg(&path)
+        .output()
+        .unwrap();
+    let _ = std::fs::remove_dir_all(&dir);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(0), "{stderr}");
+    let lines: Vec<serde_json::Value> =
+        stderr.lines().map(|l| serde_json::from_str(l).expect("json")).collect();
+    assert_eq!(lines.len(), 1, "{stderr}");
+    assert_eq!(lines[0]["code"], "W0001", "{stderr}");
+    let message = lines[0]["message"].as_str().unwrap();
+    assert!(
+        message.contains("0xE9") && message.contains("1:10") && message.contains('é'),
+        "{message}"
+    );
+}

@@ -286,10 +286,11 @@ pub const CODES: &[CodeInfo] = &[
     CodeInfo {
         code: "E0503",
         title: "unallocated token cannot be lowered in the paper encoding",
-        explanation: "An `unallocated` token of a PLATINUm plan has no value, so the paper's \
-                      encoding cannot tell the state variable what to become. Allocate a value \
-                      or use `--encoding plan2tiga`, which keeps unallocated tokens as plain \
-                      locations.",
+        explanation: "No longer emitted. The paper encoding once refused `unallocated` \
+                      tokens; it now lowers them, and the unallocated intervals the timeline \
+                      reading leaves before late tokens: the state variable waits in its \
+                      `released` location, for a time the plan bounds, until the interval's \
+                      owner ends it (docs/encoding.md, Unallocated intervals).",
     },
     CodeInfo {
         code: "E0504",

@@ -7,7 +7,9 @@
 //!   value, the domain's transitions as edges receiving `go_<sv>_<value>?`, the
 //!   value durations as guard and invariant on the timeline clock (one clock serves
 //!   both automata: both are reset by the same moves), nature's edges out of nature's
-//!   values;
+//!   values, and a `released` location for "no planned value" (after the last token,
+//!   and in unallocated intervals, entered on `release_<sv>` and left on the `go` of
+//!   the value after the interval);
 //! - one Observer with `OK` and `ERR` and only uncontrollable edges to `ERR`.
 //!
 //! Controllable tokens carry the plan's bounds as guards and invariants. Nature's
@@ -145,7 +147,7 @@ impl<'a> Lowering<'a> {
     }
 
     /// The value of token `k` of `tl`, or for an unallocated token the code of the
-    /// StateVar's `unallocated` location (one past the values, see [`Lowering::released`]).
+    /// StateVar's `released` location (one past the values, see [`Lowering::released`]).
     fn value_of(&self, tl: usize, k: usize) -> usize {
         self.res.token_value[self.plan.token_index(tl, k)]
             .unwrap_or_else(|| self.sv(tl).values.len())
