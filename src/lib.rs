@@ -16,5 +16,6 @@ pub mod plan;
 pub mod sema;
 pub mod solver;
 pub mod source;
+pub mod stnu;
 pub mod syntax;
 pub mod ta;

@@ -242,3 +242,138 @@ fn solver_agrees_with_the_oracle_on_random_stnus() {
     // Both answers must be well represented, or the test proves little.
     assert!(dc >= 30 && not >= 30, "{dc} controllable, {not} not");
 }
+
+// ---------------------------------------------------------------- tgac's STNU path
+
+/// The test STNU as a `tgac::stnu::Network`.
+fn to_network(s: &Stnu) -> tgac::stnu::Network {
+    let mut net = tgac::stnu::Network::new("random");
+    for p in 1..s.points {
+        net.add_point(format!("p{p}"));
+    }
+    let o = |what: &str| tgac::source::Origin { span: None, what: what.into() };
+    for &(x, y, lo, hi) in &s.reqs {
+        net.require(x, y, lo, Some(hi), o("req"));
+    }
+    for &(a, c, l, u) in &s.links {
+        net.links.push(tgac::stnu::Link {
+            activation: a,
+            contingent: c,
+            lower: l,
+            upper: u,
+            origin: o("link"),
+        });
+    }
+    net
+}
+
+/// Morris 2014 on the network; when DC, the dispatcher is run against `runs`
+/// random natures (and the two extreme ones) and every requirement must hold.
+fn stnu_dc(s: &Stnu, rng: &mut rand::rngs::StdRng, runs: usize) -> bool {
+    let net = to_network(s);
+    net.validate().expect("a well-formed STNU");
+    match tgac::stnu::check(&net) {
+        tgac::stnu::Check::Controllable(d) => {
+            for run in 0..runs + 2 {
+                let times = execute(s, &d, |l, u| match run {
+                    0 => l,
+                    1 => u,
+                    _ => rng.random_range(l..=u),
+                });
+                for &(x, y, lo, hi) in &s.reqs {
+                    let diff = times[y] - times[x];
+                    assert!(
+                        (lo..=hi).contains(&diff),
+                        "run {run}: {y} - {x} = {diff} not in [{lo}, {hi}]: times {times:?}, {s:?}, {d:?}"
+                    );
+                }
+            }
+            true
+        }
+        tgac::stnu::Check::NotControllable(cycle) => {
+            assert!(cycle.weight < 0 && !cycle.edges.is_empty(), "{cycle:?}");
+            false
+        }
+    }
+}
+
+/// One execution: nature picks each contingent duration with `pick(l, u)`.
+fn execute(
+    s: &Stnu,
+    d: &tgac::stnu::Dispatchable,
+    mut pick: impl FnMut(i64, i64) -> i64,
+) -> Vec<i64> {
+    use tgac::stnu::{Dispatcher, Event};
+    let mut disp = Dispatcher::new(d);
+    // Pending nature events: (time, point).
+    let mut pending: Vec<(i64, usize)> = Vec::new();
+    let mut activate = |p: usize, t: i64, pending: &mut Vec<(i64, usize)>| {
+        for &(a, c, l, u) in &s.links {
+            if a == p {
+                pending.push((t + pick(l, u), c));
+            }
+        }
+    };
+    let mut event = Event::Tick { time: 0 };
+    for _ in 0..10 * s.points + 10 {
+        let now = match event {
+            Event::Tick { time } | Event::Observe { time, .. } => time,
+        };
+        if let Event::Observe { point, .. } = event {
+            activate(point, now, &mut pending);
+        }
+        let out = disp.step(event).expect("no violation").to_vec();
+        for p in out {
+            activate(p, now, &mut pending);
+        }
+        if disp.finished() {
+            break;
+        }
+        pending.sort();
+        let nature = pending.first().copied();
+        event = match (nature, disp.next_time()) {
+            (Some((t, c)), next) if next.is_none_or(|n| t <= n) => {
+                pending.remove(0);
+                Event::Observe { point: c, time: t }
+            }
+            (_, Some(n)) => Event::Tick { time: n },
+            _ => panic!("stuck: {s:?} {d:?}"),
+        };
+    }
+    assert!(disp.finished(), "not finished: {s:?}");
+    (0..s.points).map(|p| disp.time_of(p).expect("executed")).collect()
+}
+
+#[test]
+fn stnu_checker_on_the_design_pair_and_a_chain() {
+    let mut rng = rand::rngs::StdRng::seed_from_u64(1);
+    assert!(stnu_dc(&design_pair(2), &mut rng, 20));
+    assert!(!stnu_dc(&design_pair(1), &mut rng, 20));
+    // DESIGN.md §9: A->C1 [1,2], C1->C2 [1,2], C2 - A <= 3: C2 - A can reach 4.
+    let chain = Stnu { points: 3, links: vec![(0, 1, 1, 2), (1, 2, 1, 2)], reqs: vec![(0, 2, 0, 3)] };
+    assert!(!oracle_dc(&chain));
+    assert!(!stnu_dc(&chain, &mut rng, 20));
+    assert!(!solver_dc(&with_horizon(chain.clone())));
+    // With C2 - A <= 4 it is DC.
+    let ok = Stnu { reqs: vec![(0, 2, 0, 4)], ..chain };
+    assert!(stnu_dc(&ok, &mut rng, 20));
+}
+
+#[test]
+fn stnu_checker_agrees_with_the_oracle_and_the_solver_on_random_stnus() {
+    let mut rng = rand::rngs::StdRng::seed_from_u64(20261216);
+    let mut sim = rand::rngs::StdRng::seed_from_u64(7);
+    let (mut dc, mut not, mut chained) = (0, 0, 0);
+    for i in 0..400 {
+        let s = random_stnu(&mut rng);
+        let expected = oracle_dc(&s);
+        let got = stnu_dc(&s, &mut sim, 10);
+        assert_eq!(got, expected, "case {i}: STNU path says {got}, oracle says {expected}: {s:?}");
+        if i % 4 == 0 {
+            assert_eq!(solver_dc(&s), expected, "case {i}: the zone solver disagrees: {s:?}");
+        }
+        chained += s.links.iter().any(|l| s.contingent(l.0).is_some()) as usize;
+        if expected { dc += 1 } else { not += 1 }
+    }
+    assert!(dc >= 40 && not >= 40 && chained >= 40, "{dc} DC, {not} not, {chained} chained");
+}

@@ -1,0 +1,354 @@
+//! When a plan over its domain is an STNU, and which STNU.
+//!
+//! The points are those of the plan's temporal network ([`Stn::from_plan`]): `Z`
+//! and the token ends (and free start points, when a timeline's token has one).
+//! The requirements are the STN's requirement constraints plus, for the
+//! controller's tokens, the duration of their value in the domain (the StateVar
+//! automaton enforces it). A token whose end nature decides is a contingent link
+//! from its start with its value's duration in the domain (the plan's tighter bounds
+//! stay requirements). An observed token is given: a link from `Z` fixed at its end
+//! when the plan fixes the end, else a link from its start with the plan's duration
+//! when that implies the plan's end bound; its plan bounds are then no requirement.
+//!
+//! The rules (code E0701, each broken one named in a note): every token of a
+//! planned timeline holds a known value; no two consecutive tokens of a timeline
+//! hold the same value (the state variable would not change: its duration spans
+//! both); nature's values have a finite duration; observed tokens are given as
+//! above; every synchronization a token triggers has a body that the network
+//! implies, with targets among the plan's tokens (the shortest paths of the network
+//! bound each of the body's point constraints).
+
+use super::{Network, Point};
+use crate::diagnostic::Diagnostic;
+use crate::ir::stn::{ConstraintKind, Stn, token_name};
+use crate::ir::{Domain, Interval, Plan, TokenPoint};
+use crate::plan::ResolvedPlan;
+use crate::source::Origin;
+use std::collections::HashMap;
+
+/// A plan recognised as an STNU.
+#[derive(Clone, Debug)]
+pub struct Recognised {
+    pub network: Network,
+    /// The token whose end each link is (global token index).
+    pub link_token: Vec<usize>,
+}
+
+/// The STNU of `plan`, or the diagnostic E0701 that says why it is not one.
+pub fn recognise(
+    domain: &Domain,
+    plan: &Plan,
+    opts: &crate::ta::lower::Options,
+) -> Result<Recognised, Vec<Diagnostic>> {
+    let (res, diags) = crate::ta::lower::resolve(domain, plan, opts);
+    let Some(res) = res else { return Err(diags) };
+    let (resolved, diags) = crate::plan::resolve(plan, domain);
+    let Some(mut resolved) = resolved else { return Err(diags) };
+    resolved.controllable = res.token_controllable;
+    let stn = Stn::from_plan(plan, Some(&resolved), Some(domain));
+    let mut b = Builder { plan, domain, resolved: &resolved, stn: &stn, reasons: Vec::new() };
+    let rec = b.network();
+    b.check_values();
+    if b.reasons.is_empty() {
+        b.check_syncs(&rec.network);
+    }
+    if b.reasons.is_empty() { Ok(rec) } else { Err(vec![b.diagnostic()]) }
+}
+
+struct Builder<'a> {
+    plan: &'a Plan,
+    domain: &'a Domain,
+    resolved: &'a ResolvedPlan,
+    stn: &'a Stn,
+    /// (where, why)
+    reasons: Vec<(Origin, String)>,
+}
+
+impl Builder<'_> {
+    fn external(&self, g: usize) -> bool {
+        self.resolved.external[self.resolved.timeline_of_token[g]]
+    }
+
+    fn domain_duration(&self, g: usize) -> Option<Interval> {
+        crate::plan::value_bound(self.domain, self.resolved, g)
+    }
+
+    fn token_origin(&self, g: usize) -> Origin {
+        let (tl, k) = self.plan.token_at(g).expect("token");
+        self.plan.timelines[tl].tokens[k].origin.clone()
+    }
+
+    fn network(&mut self) -> Recognised {
+        let stn = self.stn;
+        let mut net = Network::new(self.plan.name.clone());
+        net.points = stn.points.clone();
+        net.points[0] = "Z".into();
+        let n_tokens = self.resolved.timeline_of_token.len();
+        let mut observed_end = vec![false; stn.points.len()];
+        for g in (0..n_tokens).filter(|&g| self.external(g)) {
+            observed_end[stn.end(g)] = true;
+        }
+        let mut link_token = Vec::new();
+        for c in &stn.constraints {
+            match (c.kind, c.token) {
+                (ConstraintKind::Contingent, Some(g)) if !self.external(g) => {
+                    let Some(u) = c.bounds.ub else {
+                        let name = token_name(self.plan, g);
+                        self.reasons.push((
+                            self.token_origin(g),
+                            format!("nature may hold {name} forever: its value has no upper bound on its duration"),
+                        ));
+                        continue;
+                    };
+                    net.links.push(super::Link {
+                        activation: c.from,
+                        contingent: c.to,
+                        lower: c.bounds.lb,
+                        upper: u,
+                        origin: c.origin.clone(),
+                    });
+                    link_token.push(g);
+                }
+                (ConstraintKind::Contingent, _) => {}
+                (ConstraintKind::Requirement, _)
+                    if c.relation.is_none() && observed_end[c.to] => {}
+                (ConstraintKind::Requirement, _) => {
+                    net.require(c.from, c.to, c.bounds.lb, c.bounds.ub, c.origin.clone())
+                }
+            }
+        }
+        for g in 0..n_tokens {
+            if self.external(g) {
+                if let Some(l) = self.observation(g) {
+                    net.links.push(l);
+                    link_token.push(g);
+                }
+            } else if self.resolved.controllable[g]
+                && let Some(d) = self.domain_duration(g)
+            {
+                let o = self.token_origin(g);
+                let what = format!("duration of {} in the domain", token_name(self.plan, g));
+                net.require(stn.start(g), stn.end(g), d.lb, d.ub, Origin { span: o.span, what });
+            }
+        }
+        Recognised { network: net, link_token }
+    }
+
+    /// The link of observed token `g`, or a reason why it is not given.
+    fn observation(&mut self, g: usize) -> Option<super::Link> {
+        let (tl, k) = self.plan.token_at(g).expect("token");
+        let tok = &self.plan.timelines[tl].tokens[k];
+        let name = token_name(self.plan, g);
+        let origin = Origin { span: tok.origin.span, what: format!("observed {name}") };
+        let (start, end) = (self.stn.start(g), self.stn.end(g));
+        if tok.end.ub == Some(tok.end.lb) {
+            let t = tok.end.lb;
+            return Some(super::Link {
+                activation: Network::ZERO,
+                contingent: end,
+                lower: t,
+                upper: t,
+                origin,
+            });
+        }
+        let prev = if k == 0 { Some(Interval::exactly(0)) } else { Some(self.plan.timelines[tl].tokens[k - 1].end) }
+            .filter(|_| k == 0 && start == Network::ZERO || k > 0 && start == self.stn.end(g - 1));
+        let implied = match (prev, tok.duration.ub, tok.end.ub) {
+            (Some(p), Some(du), eu) => {
+                tok.end.lb <= p.lb + tok.duration.lb
+                    && p.ub.is_some_and(|pu| eu.is_none_or(|eu| eu >= pu + du))
+            }
+            _ => false,
+        };
+        if !implied {
+            self.reasons.push((
+                tok.origin.clone(),
+                format!(
+                    "observed {name} is not given: its end is not fixed, and its end bound {} is not implied by its start and its duration {}",
+                    tok.end, tok.duration
+                ),
+            ));
+            return None;
+        }
+        Some(super::Link {
+            activation: start,
+            contingent: end,
+            lower: tok.duration.lb,
+            upper: tok.duration.ub.expect("checked"),
+            origin,
+        })
+    }
+
+    /// Unallocated tokens and repeated values.
+    fn check_values(&mut self) {
+        for (tl, timeline) in self.plan.timelines.iter().enumerate() {
+            let mut prev = None;
+            for (k, t) in timeline.tokens.iter().enumerate() {
+                let g = self.plan.token_index(tl, k);
+                let v = self.resolved.value_of_token[g];
+                let name = token_name(self.plan, g);
+                if v.is_none() && !timeline.external {
+                    self.reasons.push((
+                        t.origin.clone(),
+                        format!("{name} holds no value: the state variable may take any"),
+                    ));
+                }
+                if v.is_some() && prev == v && !timeline.external {
+                    self.reasons.push((
+                        t.origin.clone(),
+                        format!("{name} holds the value of the token before it: the state variable does not change, and its duration spans both"),
+                    ));
+                }
+                prev = v;
+            }
+        }
+    }
+
+    /// Every synchronization a token triggers is implied by the network.
+    fn check_syncs(&mut self, net: &Network) {
+        let mut paths = Paths::new(net);
+        let n_tokens = self.resolved.timeline_of_token.len();
+        let sv_of = |g: usize| self.resolved.sv_of_timeline[self.resolved.timeline_of_token[g]];
+        for s in &self.domain.syncs {
+            for g in 0..n_tokens {
+                if sv_of(g) != s.sv || self.resolved.value_of_token[g] != Some(s.value) {
+                    continue;
+                }
+                let found = s.bodies.iter().any(|b| {
+                    let cands: Vec<Vec<usize>> = b
+                        .targets
+                        .iter()
+                        .map(|t| {
+                            (0..n_tokens)
+                                .filter(|&h| {
+                                    h != g
+                                        && sv_of(h) == t.sv
+                                        && self.resolved.value_of_token[h] == Some(t.value)
+                                })
+                                .collect()
+                        })
+                        .collect();
+                    let mut chosen = vec![g];
+                    let mut budget = 10_000usize;
+                    self.assign(b, &cands, &mut chosen, &mut paths, &mut budget)
+                });
+                if !found {
+                    let value = &self.domain.state_vars[s.sv].values[s.value].name;
+                    self.reasons.push((
+                        self.token_origin(g),
+                        format!(
+                            "{} triggers the synchronization of {} `{value}` ({}), and no body of it is implied by the plan's relations",
+                            token_name(self.plan, g),
+                            self.domain.state_vars[s.sv].qualified_name(),
+                            s.origin.what
+                        ),
+                    ));
+                }
+            }
+        }
+    }
+
+    /// Backtracking: tokens for the body's targets such that the network implies
+    /// every point constraint of the body.
+    fn assign(
+        &self,
+        body: &crate::ir::SyncBody,
+        cands: &[Vec<usize>],
+        chosen: &mut Vec<usize>,
+        paths: &mut Paths,
+        budget: &mut usize,
+    ) -> bool {
+        if *budget == 0 {
+            return false;
+        }
+        *budget -= 1;
+        let i = chosen.len() - 1;
+        if i == cands.len() {
+            return body.relations.iter().flat_map(|r| &r.constraints).all(|c| {
+                let map = |p: TokenPoint| match p {
+                    TokenPoint::Zero => Some(Network::ZERO),
+                    TokenPoint::Start(j) => chosen.get(j).map(|&t| self.stn.start(t)),
+                    TokenPoint::End(j) => chosen.get(j).map(|&t| self.stn.end(t)),
+                };
+                let (Some(f), Some(t)) = (map(c.from), map(c.to)) else { return false };
+                paths.implies(f, t, c.bounds)
+            });
+        }
+        for &h in &cands[i] {
+            chosen.push(h);
+            if self.assign(body, cands, chosen, paths, budget) {
+                return true;
+            }
+            chosen.pop();
+        }
+        false
+    }
+
+    fn diagnostic(&self) -> Diagnostic {
+        let mut d = Diagnostic::error("E0701", "the plan is not an STNU");
+        let mut primary = true;
+        for (o, why) in &self.reasons {
+            match o.span {
+                Some(s) if primary => {
+                    d = d.at(s, why.clone());
+                    primary = false;
+                }
+                Some(s) => d = d.also(s, why.clone()),
+                None => {}
+            }
+            d = d.note(why.clone());
+        }
+        d.help("solve it with zones (`--algorithm zones`, or `auto`)")
+    }
+}
+
+/// Shortest paths of the network's distance graph (requirements and link bounds),
+/// from each point asked about, computed once (Bellman–Ford, which the plan's
+/// consistency check has made safe).
+struct Paths {
+    n: usize,
+    edges: Vec<(Point, Point, i64)>,
+    from: HashMap<Point, Vec<i64>>,
+}
+
+const FAR: i64 = i64::MAX / 4;
+
+impl Paths {
+    fn new(net: &Network) -> Paths {
+        let mut edges: Vec<(Point, Point, i64)> =
+            net.requirements.iter().map(|r| (r.from, r.to, r.weight)).collect();
+        for l in &net.links {
+            edges.push((l.activation, l.contingent, l.upper));
+            edges.push((l.contingent, l.activation, -l.lower));
+        }
+        Paths { n: net.points.len(), edges, from: HashMap::new() }
+    }
+
+    fn dist(&mut self, s: Point) -> &[i64] {
+        let (n, edges) = (self.n, &self.edges);
+        self.from.entry(s).or_insert_with(|| {
+            let mut d = vec![FAR; n];
+            d[s] = 0;
+            for _ in 0..n {
+                let mut changed = false;
+                for &(f, t, w) in edges {
+                    if d[f] < FAR && d[f] + w < d[t] {
+                        d[t] = d[f] + w;
+                        changed = true;
+                    }
+                }
+                if !changed {
+                    break;
+                }
+            }
+            d
+        })
+    }
+
+    /// Does every schedule of the network satisfy `lb ≤ t − f ≤ ub`?
+    fn implies(&mut self, f: Point, t: Point, b: Interval) -> bool {
+        let up = b.ub.is_none_or(|u| self.dist(f)[t] <= u);
+        up && self.dist(t)[f] <= -b.lb
+    }
+}
+

@@ -1,0 +1,124 @@
+//! The evidence of the STNU path as text and JSON: the controller (the dispatchable
+//! network a [`Dispatcher`](super::Dispatcher) runs) and nature's strategy (the
+//! semi-reducible negative cycle, edge by edge, with the origins of its constraints).
+
+use super::{CycleEdge, Dispatchable, Network, NotDc};
+use serde_json::{Value, json};
+
+/// The controller in words: for each controllable point, what it follows, its
+/// bounds from other points, and its waits.
+pub fn controller_text(net: &Network, d: &Dispatchable) -> String {
+    let name = |p: usize| net.points[p].as_str();
+    let link_of = net.link_of();
+    let mut out = format!(
+        "STNU controller (early execution) of `{}`: {} points, {} contingent links\n\
+         Execute each point of the controller as soon as the points it follows have happened and \
+         its lower bounds and waits are met.\n",
+        net.name,
+        net.points.len(),
+        net.links.len()
+    );
+    for p in 0..d.points {
+        if let Some(k) = link_of[p] {
+            let l = &net.links[k];
+            out += &format!(
+                "{}: nature's, {} to {} after {} ({})\n",
+                name(p),
+                l.lower,
+                l.upper,
+                name(l.activation),
+                l.origin.what
+            );
+            continue;
+        }
+        out += &format!("{}: the controller's\n", name(p));
+        for &(f, t, w) in &d.edges {
+            if f == p && w <= 0 {
+                out += &format!("  not before {} + {}\n", name(t), -w);
+            }
+            if t == p {
+                out += &format!("  not after {} + {w}\n", name(f));
+            }
+        }
+        for wt in d.waits.iter().filter(|w| w.point == p) {
+            let (a, c, ..) = d.links[wt.link];
+            out += &format!("  wait for {} or until {} + {}\n", name(c), name(a), wt.delay);
+        }
+    }
+    out
+}
+
+/// The controller as JSON: points, links, edges `[from, to, w]` (`to − from ≤ w`)
+/// and waits; [`Dispatchable`] can be rebuilt from it.
+pub fn controller_json(net: &Network, d: &Dispatchable) -> Value {
+    json!({
+        "kind": "stnu-dispatcher",
+        "points": net.points,
+        "links": net.links.iter().map(|l| json!({
+            "activation": l.activation, "contingent": l.contingent,
+            "lower": l.lower, "upper": l.upper, "origin": l.origin.what,
+        })).collect::<Vec<_>>(),
+        "edges": d.edges,
+        "waits": d.waits.iter().map(|w| json!({"point": w.point, "link": w.link, "delay": w.delay}))
+            .collect::<Vec<_>>(),
+    })
+}
+
+/// One line per edge of the cycle: nature's choices and the requirements they break.
+pub fn nature_lines(net: &Network, cycle: &NotDc) -> Vec<String> {
+    let mut lines = Vec::new();
+    for e in &cycle.edges {
+        let line = match e {
+            CycleEdge::Requirement { index, from, to, weight } => {
+                let r = &net.requirements[*index];
+                format!(
+                    "requirement {} − {} ≤ {weight} ({})",
+                    net.points[*to], net.points[*from], r.origin.what
+                )
+            }
+            CycleEdge::Link { link, late, .. } => {
+                let l = &net.links[*link];
+                let (how, d) = if *late { ("late", l.upper) } else { ("early", l.lower) };
+                format!(
+                    "nature: {} comes as {how} as it may, {d} after {} ({})",
+                    net.points[l.contingent], net.points[l.activation], l.origin.what
+                )
+            }
+        };
+        if lines.last() != Some(&line) {
+            lines.push(line);
+        }
+    }
+    lines
+}
+
+/// Nature's strategy in words.
+pub fn nature_text(net: &Network, cycle: &NotDc) -> String {
+    let mut out = format!(
+        "nature wins `{}`: a semi-reducible negative cycle of weight {} (Morris 2014); along it:\n",
+        net.name, cycle.weight
+    );
+    for l in nature_lines(net, cycle) {
+        out += &format!("  {l}\n");
+    }
+    out
+}
+
+pub fn nature_json(net: &Network, cycle: &NotDc) -> Value {
+    json!({
+        "kind": "stnu-negative-cycle",
+        "weight": cycle.weight,
+        "edges": cycle.edges.iter().map(|e| match e {
+            CycleEdge::Requirement { index, from, to, weight } => json!({
+                "requirement": index, "from": net.points[*from], "to": net.points[*to],
+                "weight": weight, "origin": net.requirements[*index].origin.what,
+            }),
+            CycleEdge::Link { link, late, labelled } => json!({
+                "link": link, "contingent": net.points[net.links[*link].contingent],
+                "nature": if *late { "late" } else { "early" }, "labelled": labelled,
+                "origin": net.links[*link].origin.what,
+            }),
+        }).collect::<Vec<_>>(),
+        "explained": nature_lines(net, cycle),
+    })
+}
