@@ -21,11 +21,15 @@ pub enum FileKind {
     Language,
     Platinum,
     Network,
+    /// The CSTNU Tool's GraphML STNU.
+    Stnu,
 }
 
 pub fn kind_of(text: &str) -> FileKind {
     if plan::is_platinum(text) {
         FileKind::Platinum
+    } else if crate::stnu::graphml::is_graphml(text) {
+        FileKind::Stnu
     } else if text.trim_start().starts_with('{') {
         FileKind::Network
     } else {
@@ -50,6 +54,8 @@ pub struct Loaded {
     pub plans: Vec<LoadedPlan>,
     /// Files given that hold networks (only `solve` reads them).
     pub networks: Vec<FileId>,
+    /// Files given that hold GraphML STNUs (only `solve` reads them).
+    pub stnus: Vec<FileId>,
 }
 
 /// Reads, parses and checks every file; reports all diagnostics into `session`.
@@ -63,6 +69,7 @@ pub fn load(paths: &[PathBuf], session: &mut Session) -> Loaded {
         match kind_of(text) {
             FileKind::Platinum => platinum.push(id),
             FileKind::Network => loaded.networks.push(id),
+            FileKind::Stnu => loaded.stnus.push(id),
             FileKind::Language => {
                 let (tree, diags) = syntax::parse(id, text);
                 session.report(diags);

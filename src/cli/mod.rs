@@ -9,10 +9,12 @@ mod check;
 mod convert;
 mod dump;
 mod explain;
+mod export;
 mod fmt;
 pub mod io;
 mod load;
 pub mod solve;
+mod solve_stnu;
 
 use crate::diagnostic::{self, Diagnostic};
 use crate::source::SourceMap;
@@ -54,6 +56,8 @@ pub enum Command {
     Build(build::Args),
     /// Solve the control query of a network (or a domain and a plan).
     Solve(solve::Args),
+    /// Write a plan's STNU in the CSTNU Tool's GraphML (`--to stnu`).
+    Export(export::Args),
     /// Print what a stage makes of files: tokens, syntax tree, resolved model, ir.
     Dump(dump::Args),
     /// Print a file in canonical layout (or check that it is).
@@ -127,6 +131,7 @@ pub fn main() -> ExitCode {
         Command::Dump(args) => dump::run(args, &mut session),
         Command::Fmt(args) => fmt::run(args, &mut session),
         Command::Build(args) => build::run(args, &mut session),
+        Command::Export(args) => export::run(args, &mut session),
         Command::Solve(args) => {
             if let Some(code) = solve::run(args, &mut session) {
                 session.flush();

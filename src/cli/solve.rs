@@ -59,13 +59,18 @@ pub enum AlgorithmArg {
     OnTheFly,
     /// One exact evaluation per discrete state, successors first (acyclic graphs only)
     Backward,
+    /// The exact STNU path (Morris 2014 and a dispatcher); fails with the reason when
+    /// the plan is not an STNU
+    Stnu,
+    /// Zones even when the plan is an STNU (`auto` among the zone algorithms)
+    Zones,
 }
 
 impl AlgorithmArg {
     fn algorithm(self) -> solver::game::Algorithm {
         use solver::game::Algorithm;
         match self {
-            AlgorithmArg::Auto => Algorithm::Auto,
+            AlgorithmArg::Auto | AlgorithmArg::Zones | AlgorithmArg::Stnu => Algorithm::Auto,
             AlgorithmArg::OnTheFly => Algorithm::OnTheFly,
             AlgorithmArg::Backward => Algorithm::Backward,
         }
@@ -88,7 +93,18 @@ macro_rules! out {
 
 /// Runs the command; `Some(code)` overrides the session's exit code.
 pub fn run(args: Args, session: &mut Session) -> Option<ExitCode> {
-    let net = load_network(&args.files, &args.lowering.options(), session)?;
+    if !(1..=2).contains(&args.files.len()) {
+        session.report([unsupported()]);
+        return None;
+    }
+    let loaded = super::load::load(&args.files, session);
+    if session.has_errors() {
+        return None;
+    }
+    if let Some(done) = super::solve_stnu::run(&args, &loaded, session) {
+        return done;
+    }
+    let net = network_of(&loaded, args.files.len(), &args.lowering.options(), session)?;
     let query = match pick_query(&net, args.query) {
         Ok(q) => q.clone(),
         Err(d) => {
@@ -220,8 +236,22 @@ pub fn load_network(
     if session.has_errors() {
         return None;
     }
-    match (loaded.networks.as_slice(), files.len()) {
-        ([], _) => super::build::lower_loaded(session, &loaded, lowering).map(|(net, _)| net),
+    network_of(&loaded, files.len(), lowering, session)
+}
+
+/// The network of loaded inputs (see [`load_network`]).
+fn network_of(
+    loaded: &super::load::Loaded,
+    files: usize,
+    lowering: &crate::ta::lower::Options,
+    session: &mut Session,
+) -> Option<Network> {
+    if !loaded.stnus.is_empty() {
+        session.report([unsupported()]);
+        return None;
+    }
+    match (loaded.networks.as_slice(), files) {
+        ([], _) => super::build::lower_loaded(session, loaded, lowering).map(|(net, _)| net),
         ([net], 1) => crate::export::json::read_json(&session.sources.get(*net).text)
             .map_err(|d| session.report([d]))
             .ok(),
@@ -232,10 +262,10 @@ pub fn load_network(
     }
 }
 
-fn unsupported() -> Diagnostic {
+pub(super) fn unsupported() -> Diagnostic {
     Diagnostic::error(
         "E0609",
-        "`tgac solve` takes a network `NET.json`, a domain and a plan, or a plan alone (plan2tiga)",
+        "`tgac solve` takes a network `NET.json`, an STNU `NET.stnu` (GraphML), a domain and a plan, or a plan alone (plan2tiga)",
     )
 }
 

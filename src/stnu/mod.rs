@@ -159,12 +159,12 @@ pub const CODES: &[CodeInfo] = &[
                       satisfy 0 ≤ l ≤ u, and `Z` (the first point) is never contingent.",
     },
     CodeInfo {
-        code: "W0701",
-        title: "plan solved as an STNU",
-        explanation: "`tgac solve` found that the plan is a simple temporal network with \
-                      uncertainty and decided its dynamic controllability exactly with Morris's \
-                      2014 algorithm instead of exploring zones; the controller is a real-time \
-                      dispatcher (docs/stnu.md). Pass `--algorithm zones` to solve it as a timed \
-                      game instead.",
+        code: "E0704",
+        title: "the STNU path does not apply to these inputs",
+        explanation: "The STNU path decides a GraphML STNU given alone, or a plan over its domain \
+                      with the paper encoding's controllability (`--uncontrollable`, `<u>` values, \
+                      observed timelines). A JSON network, a plan alone (`--encoding plan2tiga`) \
+                      or a GraphML STNU with `--algorithm zones`/`on-the-fly`/`backward` is none \
+                      of these: drop `--algorithm stnu`, or give the domain and the plan.",
     },
 ];

@@ -1,0 +1,160 @@
+//! `tgac solve` on the STNU path: a GraphML STNU (`NET.stnu`, `NET.graphml`), or a
+//! plan over its domain that is an STNU (always with `--algorithm stnu`, when it is
+//! one with `auto`). Decides dynamic controllability with Morris 2014 and writes the
+//! same kinds of evidence as the zone solver: the controller (the dispatchable
+//! network) or nature's strategy (the negative cycle), as text or JSON.
+
+use super::solve::{AlgorithmArg, Args, Format};
+use super::{Session, load::Loaded};
+use crate::diagnostic::Diagnostic;
+use crate::solver::Verdict;
+use crate::stnu::{self, Check, Network};
+use crate::ta::lower::Encoding;
+use std::process::ExitCode;
+use std::time::Instant;
+
+macro_rules! out {
+    ($($t:tt)*) => {{
+        use std::io::Write;
+        let _ = writeln!(std::io::stdout().lock(), $($t)*);
+    }};
+}
+
+/// `None` when the zone solver is to solve the inputs; `Some(exit)` when this path
+/// did (or reported why it could not).
+pub(super) fn run(args: &Args, loaded: &Loaded, session: &mut Session) -> Option<Option<ExitCode>> {
+    let zones = !matches!(args.algorithm, AlgorithmArg::Auto | AlgorithmArg::Stnu);
+    if let Some(&file) = loaded.stnus.first() {
+        if zones || args.files.len() != 1 {
+            session.report([not_here(
+                "a GraphML STNU is solved on the STNU path alone: give it alone, with `--algorithm auto` or `stnu`",
+            )]);
+            return Some(None);
+        }
+        let net = match stnu::graphml::read(file, &session.sources.get(file).text) {
+            Ok(net) => net,
+            Err(d) => {
+                session.report([d]);
+                return Some(None);
+            }
+        };
+        return Some(decide(args, &net, session));
+    }
+    if zones {
+        return None;
+    }
+    let forced = args.algorithm == AlgorithmArg::Stnu;
+    let opts = args.lowering.options();
+    if opts.encoding != Encoding::Paper || !loaded.networks.is_empty() {
+        if forced {
+            session.report([not_here(
+                "the STNU path reads a domain and a plan (with the paper encoding's controllability)",
+            )]);
+            return Some(None);
+        }
+        return None;
+    }
+    let (domain, p) = match super::load::single_plan(loaded, true) {
+        Ok((Some(d), p)) => (d, p),
+        Ok((None, _)) => return None,
+        Err(d) => {
+            if forced {
+                session.report([d]);
+                return Some(None);
+            }
+            return None;
+        }
+    };
+    match stnu::recognise(domain, &p.plan, &opts) {
+        Ok(rec) => Some(decide(args, &rec.network, session)),
+        Err(diags) if forced => {
+            session.report(diags);
+            Some(None)
+        }
+        Err(_) => None,
+    }
+}
+
+fn not_here(msg: &str) -> Diagnostic {
+    Diagnostic::error("E0704", msg.to_string())
+}
+
+fn decide(args: &Args, net: &Network, session: &mut Session) -> Option<ExitCode> {
+    if let Err(m) = net.validate() {
+        session.report([Diagnostic::error("E0703", m)]);
+        return None;
+    }
+    let t0 = Instant::now();
+    let result = stnu::check(net);
+    let seconds = t0.elapsed().as_secs_f64();
+    let peak = crate::solver::game::memory_kib("VmHWM:");
+    let (verdict, text, json) = match &result {
+        Check::Controllable(d) => {
+            (Verdict::Controllable, stnu::controller_text(net, d), stnu::controller_json(net, d))
+        }
+        Check::NotControllable(c) => {
+            (Verdict::NotControllable, stnu::nature_text(net, c), stnu::nature_json(net, c))
+        }
+    };
+    if let Some(path) = &args.strategy {
+        let bytes = if path.extension().is_some_and(|e| e == "json") {
+            serde_json::to_string_pretty(&json).unwrap_or_default() + "\n"
+        } else {
+            text.clone()
+        };
+        if let Err(d) = super::io::write_atomic(path, bytes.as_bytes(), &args.files) {
+            session.report([d]);
+        }
+    }
+    let (derived, waits) = match &result {
+        Check::Controllable(d) => (d.edges.len(), d.waits.len()),
+        Check::NotControllable(_) => (0, 0),
+    };
+    match args.format {
+        Format::Human => {
+            out!("{}", verdict.text());
+            let mem = peak.map_or("?".into(), |k| format!("{:.1} MiB", k as f64 / 1024.0));
+            out!(
+                "  stnu (Morris 2014): {} points, {} contingent links, {} requirements; {} dispatchable edges, {} waits; {seconds:.6} s, peak memory {mem}",
+                net.points.len(),
+                net.links.len(),
+                net.requirements.len(),
+                derived,
+                waits
+            );
+            if args.explain {
+                let head = match verdict {
+                    Verdict::Controllable => "strategy",
+                    Verdict::NotControllable => "counter-play (nature's moves)",
+                };
+                out!("{head}:\n{text}");
+            }
+        }
+        Format::Json => {
+            let mut v = serde_json::json!({
+                "verdict": verdict,
+                "query": args.query,
+                "algorithm": "stnu",
+                "points": net.points.len(),
+                "contingent_links": net.links.len(),
+                "requirements": net.requirements.len(),
+                "dispatchable_edges": derived,
+                "waits": waits,
+                "seconds": seconds,
+                "peak_memory_kib": peak,
+            });
+            if args.strategy.is_some() || args.explain {
+                let player = match verdict {
+                    Verdict::Controllable => "controller",
+                    Verdict::NotControllable => "nature",
+                };
+                v["evidence"] = serde_json::json!({"player": player, "stnu": json});
+                if let Some(p) = &args.strategy {
+                    v["evidence"]["file"] = p.display().to_string().into();
+                }
+            }
+            out!("{v}");
+        }
+    }
+    None
+}
