@@ -11,10 +11,10 @@ pub fn controller_text(net: &Network, d: &Dispatchable) -> String {
     let name = |p: usize| net.points[p].as_str();
     let link_of = net.link_of();
     let mut out = format!(
-        "STNU controller (early execution) of `{}`: {} points, {} contingent links\n\
+        "STNU controller (early execution) of {}: {} points, {} contingent links\n\
          Execute each point of the controller as soon as the points it follows have happened and \
          its lower bounds and waits are met.\n",
-        net.name,
+        title(net),
         net.points.len(),
         net.links.len()
     );
@@ -31,21 +31,38 @@ pub fn controller_text(net: &Network, d: &Dispatchable) -> String {
             );
             continue;
         }
+        if p == Network::ZERO {
+            out += "Z: time 0\n";
+            continue;
+        }
         out += &format!("{}: the controller's\n", name(p));
         for &(f, t, w) in &d.edges {
-            if f == p && w <= 0 {
-                out += &format!("  not before {} + {}\n", name(t), -w);
+            if f == p && t != p {
+                out += &format!("  not before {}{}\n", name(t), offset(-w));
             }
-            if t == p {
-                out += &format!("  not after {} + {w}\n", name(f));
+            if t == p && f != p {
+                out += &format!("  not after {}{}\n", name(f), offset(w));
             }
         }
         for wt in d.waits.iter().filter(|w| w.point == p) {
             let (a, c, ..) = d.links[wt.link];
-            out += &format!("  wait for {} or until {} + {}\n", name(c), name(a), wt.delay);
+            out += &format!("  wait for {} or until {}{}\n", name(c), name(a), offset(wt.delay));
         }
     }
     out
+}
+
+/// ` + 3`, ` − 2`, or nothing for 0.
+fn offset(w: i64) -> String {
+    match w {
+        0 => String::new(),
+        w if w > 0 => format!(" + {w}"),
+        w => format!(" − {}", -w),
+    }
+}
+
+fn title(net: &Network) -> &str {
+    if net.name.is_empty() { "the plan" } else { &net.name }
 }
 
 /// The controller as JSON: points, links, edges `[from, to, w]` (`to − from ≤ w`)
@@ -95,8 +112,9 @@ pub fn nature_lines(net: &Network, cycle: &NotDc) -> Vec<String> {
 /// Nature's strategy in words.
 pub fn nature_text(net: &Network, cycle: &NotDc) -> String {
     let mut out = format!(
-        "nature wins `{}`: a semi-reducible negative cycle of weight {} (Morris 2014); along it:\n",
-        net.name, cycle.weight
+        "nature wins {}: a semi-reducible negative cycle of weight {} (Morris 2014); along it:\n",
+        title(net),
+        cycle.weight
     );
     for l in nature_lines(net, cycle) {
         out += &format!("  {l}\n");
