@@ -11,7 +11,7 @@ use builders::*;
 use rand::{RngExt, SeedableRng};
 use std::path::{Path, PathBuf};
 use std::process::Command;
-use tgac::ir::{Domain, Interval, Plan, TokenPoint};
+use tgac::ir::{Domain, Plan, TokenPoint};
 use tgac::solver::{self, Decision, Verdict};
 use tgac::stnu::{self, Check};
 use tgac::ta::lower::{self, Options};
@@ -162,3 +162,208 @@ fn stnu_path_agrees_with_the_zone_solver_on_random_plans() {
     assert!(compared >= 200 && dc >= 30 && not >= 30 && chained >= 30, "{compared} {dc} {not} {chained}");
 }
 
+
+// ---------------------------------------------------------------- recognition
+
+fn reasons(d: &Domain, p: &Plan) -> String {
+    match stnu::recognise(d, p, &Options::default()) {
+        Ok(_) => String::new(),
+        Err(diags) => {
+            assert!(diags.iter().all(|x| x.code == "E0701"), "{diags:#?}");
+            diags.iter().flat_map(|x| x.labels.iter().map(|l| l.message.clone()).chain(x.notes.clone())).collect()
+        }
+    }
+}
+
+#[test]
+fn plans_that_are_not_stnus_are_named_with_the_reason() {
+    // Nature's value with no upper bound: not a contingent link.
+    let mut d = stnu_domain();
+    d.state_vars[0].values[0].duration = iv(1, None);
+    assert!(reasons(&d, &stnu_plan("dc", 2)).contains("forever"));
+    // The rover's plan implies its synchronizations; without the relations that put
+    // the picture within a pointing, the one of Camera's TakingPicture is not.
+    let (d, mut p) = rover();
+    assert_eq!(reasons(&d, &p), "");
+    let before = p.relations.len();
+    let pic = camera_picture(&p);
+    p.relations.retain(|r| !(r.name.eq_ignore_ascii_case("DURING") && r.reference == pic));
+    assert!(p.relations.len() < before, "the plan has a DURING from the picture");
+    let why = reasons(&d, &p);
+    assert!(why.contains("synchronization") && why.contains("TakingPicture"), "{why}");
+}
+
+fn rover() -> (Domain, Plan) {
+    let dir = Path::new(ROOT).join("examples/rover");
+    load(&dir.join("rover.ddl"), &dir.join("rover_1p1w.plan")).expect("the rover example loads")
+}
+
+/// The global index of the rover plan's first TakingPicture token.
+fn camera_picture(p: &Plan) -> usize {
+    p.tokens().position(|(_, t)| t.value == "TakingPicture").expect("a picture")
+}
+
+#[test]
+fn observed_tokens_are_given() {
+    use tgac::stnu::Network;
+    let (d, p) = rover();
+    let net = stnu::recognise(&d, &p, &Options::default()).expect("an STNU").network;
+    // Every observed token with a fixed end is a link from Z fixed at that end.
+    for (g, (tl, t)) in p.tokens().enumerate() {
+        if p.timelines[tl].external && t.end.ub == Some(t.end.lb) {
+            let l = net.links.iter().find(|l| l.origin.what.contains(&t.id)).expect("a link");
+            assert_eq!((l.activation, l.lower, l.upper), (Network::ZERO, t.end.lb, t.end.lb), "{g}");
+        }
+    }
+}
+
+// ---------------------------------------------------------------- CLI
+
+fn examples() -> Vec<PathBuf> {
+    let mut v: Vec<PathBuf> = std::fs::read_dir(Path::new(ROOT).join("examples/stnu"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "plan"))
+        .collect();
+    v.sort();
+    v
+}
+
+#[test]
+fn examples_give_their_verdict_on_both_paths() {
+    let ddl = format!("{ROOT}/examples/stnu/stnu.ddl");
+    for plan in examples() {
+        let want = expectation(&std::fs::read_to_string(&plan).unwrap());
+        let plan = plan.to_str().unwrap();
+        let auto = json_of(&tgac(&["solve", &ddl, plan, "--format", "json"]));
+        assert_eq!(auto["algorithm"], "stnu", "{plan}: auto picks the STNU path");
+        assert_eq!(auto["verdict"].as_str().unwrap().replace('-', " "), want, "{plan}");
+        let zones = json_of(&tgac(&["solve", &ddl, plan, "--format", "json", "--algorithm", "zones"]));
+        assert_ne!(zones["algorithm"], "stnu");
+        assert_eq!(zones["verdict"], auto["verdict"], "{plan}: the two paths disagree");
+    }
+}
+
+#[test]
+fn graphml_cases_give_their_expectation() {
+    let mut n = 0;
+    for e in std::fs::read_dir(Path::new(ROOT).join("tests/stnu")).unwrap() {
+        let path = e.unwrap().path();
+        if path.extension().is_none_or(|x| x != "stnu") {
+            continue;
+        }
+        n += 1;
+        let want = expectation(&std::fs::read_to_string(&path).unwrap());
+        let want = want.split(" (").next().unwrap().to_string();
+        let file = path.to_str().unwrap();
+        let out = tgac(&["--error-format", "json", "solve", file, "--format", "json"]);
+        if want.starts_with('E') {
+            let err = String::from_utf8_lossy(&out.stderr);
+            assert!(err.contains(&format!("\"{want}\"")), "{file}: expected {want}, got {err}");
+            assert_eq!(out.status.code(), Some(1), "{file}");
+        } else {
+            let v = json_of(&out);
+            assert_eq!(v["verdict"].as_str().unwrap().replace('-', " "), want, "{file}");
+        }
+    }
+    assert!(n >= 6, "{n} cases");
+}
+
+#[test]
+fn export_writes_graphml_that_solves_the_same() {
+    let dir = std::env::temp_dir().join(format!("tgac-stnu-export-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let ddl = format!("{ROOT}/examples/stnu/stnu.ddl");
+    for plan in examples().iter().chain([&Path::new(ROOT).join("examples/rover/rover_2p1w.plan")]) {
+        let ddl = if plan.to_string_lossy().contains("rover") {
+            format!("{ROOT}/examples/rover/rover.ddl")
+        } else {
+            ddl.clone()
+        };
+        let out = dir.join(format!("{}.stnu", plan.file_stem().unwrap().to_string_lossy()));
+        let o = tgac(&["export", &ddl, plan.to_str().unwrap(), "--to", "stnu", "-o", out.to_str().unwrap()]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let text = std::fs::read_to_string(&out).unwrap();
+        assert!(text.contains("<data key=\"NetworkType\">STNU</data>"));
+        let from_plan = json_of(&tgac(&["solve", &ddl, plan.to_str().unwrap(), "--format", "json"]));
+        let from_graphml = json_of(&tgac(&["solve", out.to_str().unwrap(), "--format", "json"]));
+        assert_eq!(from_plan["verdict"], from_graphml["verdict"], "{}", plan.display());
+        // Reading what was written gives the same network again.
+        let net = stnu::graphml::read(tgac::source::FileId(0), &text).unwrap();
+        assert_eq!(stnu::graphml::write(&net).lines().count(), text.lines().count());
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn evidence_and_refusals_on_the_command_line() {
+    let ddl = format!("{ROOT}/examples/stnu/stnu.ddl");
+    let dir = std::env::temp_dir().join(format!("tgac-stnu-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    // The controller as JSON, the counter-play on the plan's tokens.
+    let strat = dir.join("dc.json");
+    let dc = format!("{ROOT}/examples/stnu/dc.plan");
+    let o = tgac(&["solve", &ddl, &dc, "--strategy", strat.to_str().unwrap()]);
+    assert!(o.status.success());
+    let j: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&strat).unwrap()).unwrap();
+    assert_eq!(j["kind"], "stnu-dispatcher");
+    let not = format!("{ROOT}/examples/stnu/not_dc.plan");
+    let o = tgac(&["solve", &ddl, &not, "--explain"]);
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(text.contains("semi-reducible negative cycle") && text.contains("end of c comes as late"), "{text}");
+    // Forced on a plan that is no STNU: E0701, exit 1.
+    let un = format!("{ROOT}/tests/stnu/unallocated.plan");
+    let o = tgac(&["--error-format", "json", "solve", &ddl, &un, "--algorithm", "stnu"]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("\"E0701\""));
+    // A GraphML STNU with zones: E0704.
+    let chain = format!("{ROOT}/tests/stnu/chain.stnu");
+    let o = tgac(&["--error-format", "json", "solve", &chain, "--algorithm", "zones"]);
+    assert!(String::from_utf8_lossy(&o.stderr).contains("\"E0704\""));
+    for code in ["E0701", "E0702", "E0703", "E0704"] {
+        assert!(tgac(&["explain", code]).status.success(), "{code}");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+// ---------------------------------------------------------------- the grid (corpus)
+
+/// Expected verdicts of the grid cells (issue 9, the issue author's measurements).
+const GRID: &[(&str, bool)] = &[
+    ("goac_1p_1w_0f", true),
+    ("goac_2p_1w_0f", true),
+    ("goac_3p_1w_0f", true),
+    ("goac_1p_1w_10f", false),
+    ("goac_3p_1w_10f", true),
+];
+
+#[test]
+fn grid_plans_are_decided_on_the_stnu_path() {
+    let Some(corpus) = std::env::var_os("TGAC_CORPUS").map(PathBuf::from) else {
+        println!("skipped: TGAC_CORPUS unset");
+        return;
+    };
+    let mut read = 0;
+    for &(cell, want) in GRID {
+        let plan = corpus.join(format!("platinum/plans/grid/{cell}.plan"));
+        let (n, f) = (&cell[5..6], cell.rsplit('_').next().unwrap().trim_end_matches('f'));
+        let ddl = corpus.join(format!("platinum/goac/dom/GOAC-Domain-PM3-controll{n}_{f}flex.ddl"));
+        let (d, p) = match load(&ddl, &plan) {
+            Ok(x) => x,
+            Err(diags) => {
+                // Until plans whose first token starts after 0 are read.
+                println!("{cell}: not read yet: {:?}", diags.iter().map(|d| &d.code).collect::<Vec<_>>());
+                continue;
+            }
+        };
+        read += 1;
+        let opts = Options {
+            uncontrollable: "GoingTo,MovingTo,Camera.TakingPicture,Communicating".split(',').map(String::from).collect(),
+            ..Options::default()
+        };
+        let net = stnu::recognise(&d, &p, &opts).expect("a grid plan is an STNU").network;
+        let got = matches!(stnu::check(&net), Check::Controllable(_));
+        assert_eq!(got, want, "{cell}");
+    }
+    println!("{read} grid plans read and decided");
+}

@@ -294,9 +294,8 @@ impl Builder<'_> {
                     primary = false;
                 }
                 Some(s) => d = d.also(s, why.clone()),
-                None => {}
+                None => d = d.note(why.clone()),
             }
-            d = d.note(why.clone());
         }
         d.help("solve it with zones (`--algorithm zones`, or `auto`)")
     }
