@@ -17,6 +17,7 @@
 //! | E04xx | ir (temporal network consistency) |
 //! | E05xx | lowering to timed game automata, network files |
 //! | E06xx | solver (limits, internal checks) |
+//! | E08xx / W08xx | uppaal (UPPAAL-TIGA XML and XTA models) |
 
 use crate::source::{SourceMap, Span};
 use serde::{Deserialize, Serialize};
@@ -171,6 +172,7 @@ pub fn registry() -> impl Iterator<Item = &'static CodeInfo> {
         crate::ir::CODES,
         crate::ta::CODES,
         crate::solver::CODES,
+        crate::uppaal::CODES,
     ]
     .into_iter()
     .flatten()

@@ -2,6 +2,7 @@
 //!
 //! The pipeline, one module a stage (see `docs/ARCHITECTURE.md`):
 //! [`source`] → [`syntax`] → [`sema`] → [`ir`] (with [`plan`]) → [`ta`] → [`export`] / [`solver`];
+//! [`uppaal`] reads UPPAAL-TIGA models into [`ta`] networks;
 //! [`cli`] is the only module that reads files, prints or picks exit codes.
 
 // Diagnostics are the error type of every fallible stage function; they are large
@@ -18,3 +19,4 @@ pub mod solver;
 pub mod source;
 pub mod syntax;
 pub mod ta;
+pub mod uppaal;

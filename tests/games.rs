@@ -692,6 +692,10 @@ fn strategy_text_form() {
     };
     // (TIGA ends `State:` lines with a space; trimmed here.)
     insta::assert_snapshot!(ev.text.replace(" \n", "\n"), @r"
+    $v_gameInfoPlayInitial state:
+    ( A.l0 )
+    (x==0)
+
     Strategy to win:
 
     State: ( A.l0 )
@@ -804,7 +808,7 @@ mod cli {
         assert_eq!(out.lines().next(), Some("controllable"));
         assert!(out.contains("end of token go1 on Robot.base when x>=2"), "{out}");
         let text = std::fs::read_to_string(&strat).unwrap();
-        assert!(text.starts_with("Strategy to win:"), "{text}");
+        assert!(text.contains("\nStrategy to win:"), "{text}");
         let counter = d.join("lose.json.out.json");
         let (code, out, _) = tgac(&[
             "solve",
@@ -851,7 +855,12 @@ mod cli {
             let text = std::fs::read_to_string(&out_file).unwrap();
             let head =
                 if expected == "controllable" { "Strategy to win:" } else { "Counter strategy" };
-            assert!(text.starts_with(head), "{plan}: {text}");
+            assert!(
+                text.starts_with("Verifying property 1 at line 1\n -- Property is"),
+                "{plan}: {text}"
+            );
+            assert!(text.contains("\n$v_gameInfoPlayInitial state:\n"), "{plan}: {text}");
+            assert!(text.contains(&format!("\n{head}")), "{plan}: {text}");
         }
     }
 

@@ -13,6 +13,7 @@ mod fmt;
 pub mod io;
 mod load;
 pub mod solve;
+mod uppaal;
 
 use crate::diagnostic::{self, Diagnostic};
 use crate::source::SourceMap;

@@ -23,6 +23,12 @@ pub struct Args {
     /// Which query of the network to solve (1 = the first).
     #[arg(long, default_value_t = 1)]
     pub query: usize,
+    /// UPPAAL models: solve every query, in order.
+    #[arg(long)]
+    pub all_queries: bool,
+    /// UPPAAL XTA models: the query file (default: `MODEL.q` beside the model).
+    #[arg(long, value_name = "FILE")]
+    pub queries: Option<PathBuf>,
     /// Output of the verdict and statistics.
     #[arg(long, value_enum, default_value_t = Format::Human)]
     pub format: Format,
@@ -88,6 +94,9 @@ macro_rules! out {
 
 /// Runs the command; `Some(code)` overrides the session's exit code.
 pub fn run(args: Args, session: &mut Session) -> Option<ExitCode> {
+    if super::uppaal::is_uppaal(&args.files) {
+        return run_uppaal(args, session);
+    }
     let net = load_network(&args.files, &args.lowering.options(), session)?;
     let query = match pick_query(&net, args.query) {
         Ok(q) => q.clone(),
@@ -127,6 +136,27 @@ pub fn run(args: Args, session: &mut Session) -> Option<ExitCode> {
     report(&args, &decision, session)
 }
 
+/// An UPPAAL model: verifytga's answers (see [`super::uppaal`]).
+fn run_uppaal(args: Args, session: &mut Session) -> Option<ExitCode> {
+    let mut progress = Progress::new();
+    let mut hook = |s: &Stats| progress.show(s);
+    let tty = std::io::stderr().is_terminal();
+    let mut opts = Options {
+        max_states: args.max_states,
+        timeout: args.timeout.map(Duration::from_secs_f64),
+        max_memory: Some(args.max_memory.map_or_else(default_memory, |m| m << 20)),
+        algorithm: args.algorithm.algorithm(),
+        progress: if tty && session.error_format == ErrorFormat::Human {
+            Some(&mut hook)
+        } else {
+            None
+        },
+    };
+    let code = super::uppaal::run(args, session, &mut opts);
+    progress.clear();
+    code
+}
+
 fn report(args: &Args, decision: &Decision, session: &mut Session) -> Option<ExitCode> {
     let peak = solver::game::memory_kib("VmHWM:");
     match decision {
@@ -149,7 +179,8 @@ fn report(args: &Args, decision: &Decision, session: &mut Session) -> Option<Exi
                 let bytes = if path.extension().is_some_and(|e| e == "json") {
                     serde_json::to_string_pretty(&ev.json).unwrap_or_default() + "\n"
                 } else {
-                    ev.text.clone()
+                    let sat = *verdict == Verdict::Controllable;
+                    crate::uppaal::verdict_lines(args.query, args.query, sat) + &ev.text
                 };
                 if let Err(d) = super::io::write_atomic(path, bytes.as_bytes(), &args.files) {
                     session.report([d]);

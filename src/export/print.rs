@@ -16,6 +16,9 @@ pub fn expr(net: &Network, e: &Expr) -> String {
             parts.iter().map(|p| operand(net, p)).collect::<Vec<_>>().join(" && ")
         }
         Expr::Bin(op, a, b) => format!("{} {} {}", operand(net, a), op.symbol(), operand(net, b)),
+        Expr::Cond(c, a, b) => {
+            format!("{} ? {} : {}", operand(net, c), operand(net, a), operand(net, b))
+        }
     }
 }
 
@@ -31,7 +34,7 @@ fn conjuncts<'e>(e: &'e Expr, out: &mut Vec<&'e Expr>) {
 
 fn operand(net: &Network, e: &Expr) -> String {
     match e {
-        Expr::Bin(..) => format!("({})", expr(net, e)),
+        Expr::Bin(..) | Expr::Cond(..) => format!("({})", expr(net, e)),
         _ => expr(net, e),
     }
 }
@@ -78,6 +81,12 @@ pub fn sync(net: &Network, s: &SyncLabel) -> String {
 
 /// Updates then clock resets, with `op` as the assignment operator (`=` or `:=`).
 pub fn updates(net: &Network, e: &Edge, op: &str) -> Option<String> {
+    let parts = assignments(net, e, op);
+    (!parts.is_empty()).then(|| parts.join(", "))
+}
+
+/// The assignments of [`updates`], one string each.
+pub fn assignments(net: &Network, e: &Edge, op: &str) -> Vec<String> {
     let mut parts: Vec<String> = e
         .updates
         .iter()
@@ -88,7 +97,7 @@ pub fn updates(net: &Network, e: &Edge, op: &str) -> Option<String> {
             .iter()
             .map(|(c, k)| format!("{} {op} {}", net.clocks[*c].name, const_or_name(net, *k))),
     );
-    (!parts.is_empty()).then(|| parts.join(", "))
+    parts
 }
 
 /// A reset value, printed as a named constant when one has that value (plan2tiga's `H`).

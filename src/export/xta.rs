@@ -42,8 +42,13 @@ fn process(net: &Network, a: &Automaton) -> String {
     out
 }
 
+/// An edge on one line; nature's edges as the plan2tiga translator writes them
+/// (PLATINUm's executive reads their resets line by line after the `-u->` line).
 fn edge(net: &Network, a: &Automaton, e: &Edge) -> String {
-    let arrow = if e.controllable { "->" } else { "-u->" };
+    if !e.controllable {
+        return nature_edge(net, a, e);
+    }
+    let arrow = "->";
     let mut parts = Vec::new();
     if let Some(g) = print::guard(net, &e.guard) {
         parts.push(format!("guard {g};"));
@@ -60,4 +65,29 @@ fn edge(net: &Network, a: &Automaton, e: &Edge) -> String {
         a.locations[e.target].name,
         parts.join(" ")
     )
+}
+
+/// `l -u-> m { guard g; sync s;` on the first line, then `assign` with one
+/// assignment a line, and the closing brace on a line of its own.
+fn nature_edge(net: &Network, a: &Automaton, e: &Edge) -> String {
+    let mut head =
+        format!("    {} -u-> {} {{", a.locations[e.source].name, a.locations[e.target].name);
+    if let Some(g) = print::guard(net, &e.guard) {
+        head.push_str(&format!(" guard {g};"));
+    }
+    if let Some(s) = &e.sync {
+        head.push_str(&format!(" sync {};", print::sync(net, s)));
+    }
+    let assigns = print::assignments(net, e, ":=");
+    if assigns.is_empty() {
+        return head + " }";
+    }
+    let mut out = head;
+    let last = assigns.len() - 1;
+    for (i, u) in assigns.iter().enumerate() {
+        let lead = if i == 0 { "assign " } else { "" };
+        let sep = if i == last { ";" } else { "," };
+        out.push_str(&format!("\n        {lead}{u}{sep}"));
+    }
+    out + "\n    }"
 }

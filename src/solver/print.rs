@@ -1,7 +1,7 @@
 //! Printing strategies: UPPAAL-TIGA's text form (what PLATINUm's executive reads),
 //! JSON, and an explanation on the plan through the origins of edges.
 //!
-//! TIGA text form, per discrete state:
+//! TIGA text form: verifytga's initial-state block, then per discrete state:
 //! ```text
 //! State: ( A.l1 B.l2 ) v=1
 //! When you are in (1<=x && x<=3), take transition A.l1->A.l2 { x >= 1, go!, x := 0 }
@@ -13,9 +13,10 @@ use super::strategy::{Action, Player, Strategy};
 use crate::ta::{ClockAtom, Edge, Expr, Network, SyncDir};
 use serde_json::{Value, json};
 
-/// The strategy in UPPAAL-TIGA's text form.
+/// The strategy in UPPAAL-TIGA's text form, after verifytga's initial-state block
+/// (see [`initial_block`]).
 pub fn tiga_text(sys: &System, strat: &Strategy) -> String {
-    let mut out = String::new();
+    let mut out = initial_block(sys);
     out.push_str(match strat.player {
         Player::Controller => "Strategy to win:\n\n",
         Player::Nature => "Counter strategy to prevent from winning:\n\n",
@@ -38,6 +39,27 @@ pub fn tiga_text(sys: &System, strat: &Strategy) -> String {
         out.push('\n');
     }
     out
+}
+
+/// verifytga's initial-state block, which PLATINUm's strategy loader requires: the
+/// marker line, the initial locations as `( a.l b.m ) ` (a space before and after
+/// `)`) and the initial clock valuation as a chain of equalities ending in `==0`.
+pub fn initial_block(sys: &System) -> String {
+    let init = sys.initial();
+    let locs: Vec<String> = sys
+        .net
+        .automata
+        .iter()
+        .zip(&init.locs)
+        .map(|(a, &l)| format!("{}.{}", a.name, a.locations[l].name))
+        .collect();
+    let names: Vec<&str> = sys.net.clocks.iter().map(|c| c.name.as_str()).chain(["0"]).collect();
+    let clocks = if names.len() == 1 {
+        "true".to_string()
+    } else {
+        names.windows(2).map(|w| format!("{}=={}", w[0], w[1])).collect::<Vec<_>>().join(" && ")
+    };
+    format!("$v_gameInfoPlayInitial state:\n( {} ) \n({clocks})\n\n", locs.join(" "))
 }
 
 /// `A.l1->A.l2 { guard, sync, assign }` for every edge of a move.
@@ -107,12 +129,13 @@ pub fn expr_text(net: &Network, e: &Expr) -> String {
         Expr::Not(x) => format!("!{}", sub(net, x)),
         Expr::Neg(x) => format!("-{}", sub(net, x)),
         Expr::Bin(op, a, b) => format!("{} {} {}", sub(net, a), op.symbol(), sub(net, b)),
+        Expr::Cond(c, a, b) => format!("{} ? {} : {}", sub(net, c), sub(net, a), sub(net, b)),
     }
 }
 
 fn sub(net: &Network, e: &Expr) -> String {
     match e {
-        Expr::Bin(..) => format!("({})", expr_text(net, e)),
+        Expr::Bin(..) | Expr::Cond(..) => format!("({})", expr_text(net, e)),
         _ => expr_text(net, e),
     }
 }

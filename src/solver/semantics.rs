@@ -550,6 +550,13 @@ pub fn eval(e: &Expr, vars: &[i64]) -> Result<i64, String> {
             let y = eval(b, vars)?;
             binop(*op, x, y)?
         }
+        Expr::Cond(c, a, b) => {
+            if eval(c, vars)? != 0 {
+                eval(a, vars)?
+            } else {
+                eval(b, vars)?
+            }
+        }
     })
 }
 

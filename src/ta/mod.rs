@@ -160,6 +160,8 @@ pub enum Expr {
     Not(Box<Expr>),
     Neg(Box<Expr>),
     Bin(BinOp, Box<Expr>, Box<Expr>),
+    /// `c ? a : b` (from UPPAAL models: conditionals, functions, dynamic array indices).
+    Cond(Box<Expr>, Box<Expr>, Box<Expr>),
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -502,6 +504,11 @@ impl Expr {
                 a.visit_vars(f);
                 b.visit_vars(f);
             }
+            Expr::Cond(c, a, b) => {
+                c.visit_vars(f);
+                a.visit_vars(f);
+                b.visit_vars(f);
+            }
             Expr::Int(_) | Expr::Bool(_) => {}
         }
     }
@@ -512,6 +519,11 @@ impl Expr {
             Expr::Var(v) => *v = f(*v),
             Expr::Not(e) | Expr::Neg(e) => e.map_vars(f),
             Expr::Bin(_, a, b) => {
+                a.map_vars(f);
+                b.map_vars(f);
+            }
+            Expr::Cond(c, a, b) => {
+                c.map_vars(f);
                 a.map_vars(f);
                 b.map_vars(f);
             }

@@ -1,0 +1,206 @@
+//! UPPAAL-TIGA models in: the XML format (`<nta>`) and XTA text with its `.q`
+//! queries, read into a tgac [`Network`](crate::ta::Network) with the queries as
+//! tgac plays them; and verifytga's answer layout out.
+//!
+//! Stages: [`lexer`] (logos) → [`parse`] (recursive descent over declarations,
+//! labels and queries, in place in the file) → [`xml`] / [`xta`] (the two container
+//! formats, into one [`model::Model`]) → [`elab`] (templates instantiated, arrays,
+//! selects and channel arrays expanded, functions run by a symbolic interpreter).
+//! Anything outside the subset (docs/uppaal.md) is refused with a coded diagnostic
+//! at its place.
+
+pub mod ast;
+pub mod elab;
+pub mod lexer;
+pub mod model;
+pub mod parse;
+pub mod xml;
+pub mod xta;
+
+use crate::diagnostic::{CodeInfo, Diagnostic};
+use crate::source::FileId;
+use crate::ta::Network;
+pub use elab::{Elaborated, LoadedQuery};
+
+/// Reads an UPPAAL XML model (`name` names the network).
+pub fn read_xml(file: FileId, name: &str, text: &str) -> Result<Elaborated, Diagnostic> {
+    elab::elaborate(file, name, &xml::read(file, text)?)
+}
+
+/// Reads an XTA model and, when given, its `.q` file.
+pub fn read_xta(
+    file: FileId,
+    name: &str,
+    text: &str,
+    queries: Option<(FileId, &str)>,
+) -> Result<Elaborated, Diagnostic> {
+    let mut model = xta::read(file, text)?;
+    if let Some((qf, qt)) = queries {
+        model.queries = xta::read_queries(qf, qt)?;
+    }
+    elab::elaborate(file, name, &model)
+}
+
+/// True when `text` looks like UPPAAL XML (an `<nta>` document).
+pub fn is_xml(text: &str) -> bool {
+    let t = text.trim_start();
+    t.starts_with("<?xml") && t.contains("<nta") || t.starts_with("<nta")
+}
+
+/// The network a query is played on: for the plain `E<>`/`E[]` every edge is the
+/// controller's, for the plain `A<>`/`A[]` every edge is nature's.
+pub fn game_network(net: &Network, q: &LoadedQuery) -> Network {
+    let mut g = net.clone();
+    if let Some(controller) = q.plain {
+        for a in &mut g.automata {
+            for e in &mut a.edges {
+                e.controllable = controller;
+            }
+        }
+    }
+    g
+}
+
+/// verifytga's verdict lines for query `n` at `line` of its file.
+pub fn verdict_lines(n: usize, line: usize, satisfied: bool) -> String {
+    let what = if satisfied { "satisfied" } else { "not satisfied" };
+    format!("Verifying property {n} at line {line}\n -- Property is {what}.\n")
+}
+
+/// Codes of the UPPAAL reader.
+pub const CODES: &[CodeInfo] = &[
+    CodeInfo {
+        code: "E0801",
+        title: "syntax error in an UPPAAL model or query",
+        explanation: "A declaration, label (guard, invariant, select, synchronisation, \
+assignment, parameter) or query of an UPPAAL XML or XTA file does not follow UPPAAL's syntax; the \
+message says what was expected. Labels are read in place, so the location points into the file.",
+    },
+    CodeInfo {
+        code: "E0802",
+        title: "`double` and real numbers are outside the subset",
+        explanation: "tgac's networks have bounded integers and booleans only: a `double` \
+variable, a decimal constant or a real-valued function (`sqrt`, `exp`, ...) cannot be read.",
+    },
+    CodeInfo {
+        code: "E0803",
+        title: "hybrid clocks and clock rates are outside the subset",
+        explanation: "Clocks of a timed game all advance at rate 1. A `hybrid clock` or a rate \
+`x' == e` (stopwatches, costs) belongs to UPPAAL's priced and statistical extensions, which tgac \
+does not solve.",
+    },
+    CodeInfo {
+        code: "E0804",
+        title: "probabilities are outside the subset",
+        explanation: "Branchpoints, probability weights, exponential rates, `random` and \
+statistical queries (`Pr`, `simulate`, `E[...]`) belong to UPPAAL SMC; a timed game has none.",
+    },
+    CodeInfo {
+        code: "E0805",
+        title: "external functions are outside the subset",
+        explanation: "Functions `import`ed from a library run outside the model; tgac runs \
+functions at load time and needs their bodies.",
+    },
+    CodeInfo {
+        code: "E0806",
+        title: "construct outside the subset",
+        explanation: "The construct named in the message (struct, scalar, meta, string, urgent \
+channel, process priority, partial instantiation, bitwise operator, break/continue, deadlock, \
+sup/inf/leads-to query, a local clock, ...) is not part of the UPPAAL subset tgac reads (see \
+docs/uppaal.md). It is refused rather than misread.",
+    },
+    CodeInfo {
+        code: "E0808",
+        title: "time-optimal control queries are not available",
+        explanation: "`control_t*(...)` asks for a time-optimal strategy; this build's solver \
+decides reachability, safety and until objectives only. Use `control: A<> p`.",
+    },
+    CodeInfo {
+        code: "E0810",
+        title: "unknown name",
+        explanation: "A name in a declaration, label or query is neither declared globally, in \
+the template, as a parameter, a select, nor as a local of the function; or a location named in an \
+XTA process does not exist.",
+    },
+    CodeInfo {
+        code: "E0811",
+        title: "type or value error in an UPPAAL model",
+        explanation: "An expression is used where it does not fit: a non-constant array size, \
+range or constant, an initial value outside its range, an assignment to a constant, a channel or \
+array used as a value, an index of something that is not an array, a select over an unbounded type.",
+    },
+    CodeInfo {
+        code: "E0812",
+        title: "clock constraint outside the subset",
+        explanation: "Guards and invariants are conjunctions; a clock may appear only in an \
+atom `x ~ c`, `c ~ x` or `x - y ~ c` with `c` a constant (after parameters and selects are \
+substituted) and `~` one of `<`, `<=`, `==`, `>=`, `>`. A clock in a disjunction, a negation, \
+arithmetic or compared with a variable cannot be represented by zones of a timed game.",
+    },
+    CodeInfo {
+        code: "E0813",
+        title: "invariant is not a conjunction of non-strict upper bounds",
+        explanation: "UPPAAL-TIGA accepts invariants `x <= c` and `x - y <= c` only (no strict \
+bounds, no lower bounds, no data conditions). Write `x <= c`, and move other conditions to guards.",
+    },
+    CodeInfo {
+        code: "E0814",
+        title: "a function cannot be run at load time",
+        explanation: "Functions are run at load time by a symbolic interpreter: a loop must \
+have a condition that does not depend on the state (loop counters are locals, bounds constants), \
+runs at most 100000 steps, and functions may call each other at most 64 deep (no recursion).",
+    },
+    CodeInfo {
+        code: "E0815",
+        title: "array index out of bounds",
+        explanation: "A constant index (after parameters and selects are substituted) is outside \
+its array.",
+    },
+    CodeInfo {
+        code: "E0816",
+        title: "wrong arguments",
+        explanation: "A template instantiation or a function call has a different number of \
+arguments than parameters, or an argument is outside the range of its parameter's type.",
+    },
+    CodeInfo {
+        code: "E0817",
+        title: "processes cannot be made from the system declarations",
+        explanation: "The `system` line names something that is neither an instance nor a \
+template, a template named there has a parameter that is not a bounded value (so it cannot be \
+instantiated once per value), or no process is instantiated at all.",
+    },
+    CodeInfo {
+        code: "E0818",
+        title: "malformed UPPAAL XML",
+        explanation: "The file is not well-formed XML, has no `<nta>` element, a template \
+without a name or locations, or a transition whose `source`/`target` names no location.",
+    },
+    CodeInfo {
+        code: "E0819",
+        title: "query outside the subset",
+        explanation: "A query must be `control: A<> p`, `control: A[] p`, `control: A[ p U q ]`, \
+`control: A[ p W q ]` (optionally `strategy S = ...`) or a plain `E<> p`, `E[] p`, `A<> p`, \
+`A[] p`; its state formula names processes, their locations and variables, clocks and data.",
+    },
+    CodeInfo {
+        code: "E0820",
+        title: "clock reset outside the subset",
+        explanation: "Clocks are reset to non-negative constants, unconditionally on the edge: a \
+reset inside an `if` whose condition depends on the state, or after a conditional `return`, \
+would make the edge's clock effect depend on data, which a timed game edge cannot express. Split \
+the edge into two with complementary guards.",
+    },
+    CodeInfo {
+        code: "E0821",
+        title: "an edge's updates exchange values",
+        explanation: "Updates are run at load time into one expression per variable over the \
+state before the edge, then ordered so that each reads the values before the edge. When two \
+updates each read what the other writes (an exchange), no order works; use a variable of its own.",
+    },
+    CodeInfo {
+        code: "E0822",
+        title: "no queries for an UPPAAL model",
+        explanation: "`tgac solve MODEL.xta` reads its queries from `MODEL.q` beside it or from \
+`--queries FILE`; `MODEL.xml` from its `<queries>` element. None was found.",
+    },
+];
