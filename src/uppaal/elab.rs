@@ -304,6 +304,9 @@ impl Elab {
                             "no value",
                         ));
                     }
+                    if prefix.is_empty() && sizes.is_empty() {
+                        self.net.constants.push(ta::Constant { name: full.clone(), value: inits[0] });
+                    }
                     let mut it = inits.into_iter();
                     return Ok(
                         self.tree(&sizes, &full, &mut |_, _| Place::Const(it.next().unwrap_or(0)))
@@ -710,10 +713,10 @@ impl Elab {
         use ta::Prop;
         Ok(match e {
             E::Binary(A::And, a, b, _) => {
-                Prop::And(vec![self.prop(a, global, binds)?, self.prop(b, global, binds)?])
+                flat(true, self.prop(a, global, binds)?, self.prop(b, global, binds)?)
             }
             E::Binary(A::Or, a, b, _) => {
-                Prop::Or(vec![self.prop(a, global, binds)?, self.prop(b, global, binds)?])
+                flat(false, self.prop(a, global, binds)?, self.prop(b, global, binds)?)
             }
             E::Binary(A::Imply, a, b, _) => Prop::Or(vec![
                 Prop::Not(Box::new(self.prop(a, global, binds)?)),
@@ -800,6 +803,19 @@ impl Elab {
             _ => Err(self.err("E0819", p.span(), "expected a process name", "not a process")),
         }
     }
+}
+
+/// `a && b` (`and`) or `a || b` with the operands of nested ones spliced in.
+fn flat(and: bool, a: ta::Prop, b: ta::Prop) -> ta::Prop {
+    let mut out = Vec::new();
+    for p in [a, b] {
+        match p {
+            ta::Prop::And(ps) if and => out.extend(ps),
+            ta::Prop::Or(ps) if !and => out.extend(ps),
+            p => out.push(p),
+        }
+    }
+    if and { ta::Prop::And(out) } else { ta::Prop::Or(out) }
 }
 
 /// The top-level conjuncts of a guard or invariant.
@@ -1118,17 +1134,14 @@ impl<'a> Exec<'a> {
         })
     }
 
-    fn range(&self, ty: &ast::Type, sp: Sp) -> R<(i64, i64)> {
+    fn range(&mut self, ty: &ast::Type, sp: Sp) -> R<(i64, i64)> {
         let range = match &ty.base {
             ast::Base::Named(n) => match self.lookup(n, ty.span)? {
                 Sym::Type(lo, hi) => Some((lo, hi)),
                 _ => None,
             },
             ast::Base::Int(Some((lo, hi))) => {
-                let mut x = Exec::new(self.el, FrameRef::Frame(Rc::new(Frame::default())));
-                x.names = self.names.clone();
-                x.slots = self.slots.clone();
-                let (lo, hi) = (fold(x.rv(lo)?), fold(x.rv(hi)?));
+                let (lo, hi) = (fold(self.rv(lo)?), fold(self.rv(hi)?));
                 match (lo, hi) {
                     (Expr::Int(a), Expr::Int(b)) => Some((a, b)),
                     _ => None,
