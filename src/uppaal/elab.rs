@@ -118,6 +118,8 @@ pub fn elaborate(file: FileId, name: &str, m: &Model) -> R<Elaborated> {
     }
     let mut queries = Vec::new();
     for q in &m.queries {
+        // Diagnostics of a query point into its own file.
+        el.file = q.file;
         let lq = el.query(q, &global)?;
         el.net.queries.push(lq.query.clone());
         queries.push(lq);
@@ -305,7 +307,9 @@ impl Elab {
                         ));
                     }
                     if prefix.is_empty() && sizes.is_empty() {
-                        self.net.constants.push(ta::Constant { name: full.clone(), value: inits[0] });
+                        self.net
+                            .constants
+                            .push(ta::Constant { name: full.clone(), value: inits[0] });
                     }
                     let mut it = inits.into_iter();
                     return Ok(

@@ -15,6 +15,8 @@ pub struct Model {
 #[derive(Clone, Debug)]
 pub struct QueryText {
     pub query: Query,
+    /// The file the query is written in (the model, or its `.q` file).
+    pub file: crate::source::FileId,
     /// 1-based line of the query (in the `.q` file, or its index in `<queries>`).
     pub line: usize,
     pub text: String,

@@ -119,7 +119,7 @@ pub fn read(file: FileId, text: &str) -> PResult<Model> {
                 continue;
             }
             let query = parse_range(file, text, f.content, |p| p.query())?;
-            model.queries.push(QueryText { query, line: i + 1, text: unescape(src) });
+            model.queries.push(QueryText { query, file, line: i + 1, text: unescape(src) });
         }
     }
     Ok(model)

@@ -12,7 +12,8 @@ use super::ast::*;
 use super::lexer::Tok;
 use super::model::*;
 use super::parse::{PResult, Parser};
-use crate::source::FileId;
+use crate::diagnostic::Diagnostic;
+use crate::source::{FileId, Span};
 
 /// Reads an XTA file (declarations, processes, instantiations and `system`).
 pub fn read(file: FileId, text: &str) -> PResult<Model> {
@@ -58,7 +59,7 @@ pub fn read_queries(file: FileId, text: &str) -> PResult<Vec<QueryText>> {
         let body = line.trim_end_matches(['\n', '\r']);
         let mut p = Parser::new(file, text, start, start + body.len())?;
         let query = p.query()?;
-        out.push(QueryText { query, line: i + 1, text: t.to_string() });
+        out.push(QueryText { query, file, line: i + 1, text: t.to_string() });
     }
     Ok(out)
 }
@@ -102,8 +103,8 @@ fn process(p: &mut Parser) -> PResult<Template> {
     for (word, kind) in [("commit", LocKind::Committed), ("urgent", LocKind::Urgent)] {
         while p.eat_word(word) {
             loop {
-                let (l, _) = p.name()?;
-                let i = find(p, &locations, &l)?;
+                let (l, sp) = p.name()?;
+                let i = find(p, &locations, &l, sp)?;
                 locations[i].kind = kind;
                 if !p.eat(Tok::Comma) {
                     break;
@@ -113,8 +114,8 @@ fn process(p: &mut Parser) -> PResult<Template> {
         }
     }
     p.expect_word("init")?;
-    let (init_name, _) = p.name()?;
-    let init = find(p, &locations, &init_name)?;
+    let (init_name, isp) = p.name()?;
+    let init = find(p, &locations, &init_name, isp)?;
     p.expect(Tok::Semi)?;
     let mut edges = Vec::new();
     if p.eat_word("trans") {
@@ -131,20 +132,18 @@ fn process(p: &mut Parser) -> PResult<Template> {
     Ok(Template { name, span, params, decls, locations, init, edges })
 }
 
-fn find(p: &Parser, locs: &[Loc], name: &str) -> PResult<usize> {
+fn find(p: &Parser, locs: &[Loc], name: &str, sp: Sp) -> PResult<usize> {
     locs.iter().position(|l| l.name == name).ok_or_else(|| {
-        let mut d = p.error("a location of the process");
-        d.message = format!("`{name}` is not a location of the process");
-        d.code = "E0810".into();
-        d
+        Diagnostic::error("E0810", format!("`{name}` is not a location of the process"))
+            .at(Span::new(p.file(), sp.0, sp.1), "no such location")
     })
 }
 
 fn transition(p: &mut Parser, locs: &[Loc], prev: &mut Option<usize>) -> PResult<Trans> {
     // `a -> b { ... }`, or `-> b { ... }` continuing from the previous source.
     let source = if matches!(p.word(), Some(_)) {
-        let (s, _) = p.name()?;
-        find(p, locs, &s)?
+        let (s, sp) = p.name()?;
+        find(p, locs, &s, sp)?
     } else {
         prev.ok_or_else(|| p.error("the source location of an edge"))?
     };
@@ -157,7 +156,7 @@ fn transition(p: &mut Parser, locs: &[Loc], prev: &mut Option<usize>) -> PResult
         return Err(p.error("`->` or `-u->`"));
     };
     let (t, sp) = p.name()?;
-    let target = find(p, locs, &t)?;
+    let target = find(p, locs, &t, sp)?;
     p.expect(Tok::LBrace)?;
     let mut tr = Trans {
         source,

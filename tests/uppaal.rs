@@ -1,0 +1,472 @@
+//! The UPPAAL reader: the hand-written models of `tests/uppaal/` (each says in a
+//! comment `expect: sat unsat ...`, one word per query, worked out there), a table of
+//! refusals (code and the text the diagnostic points at), round trips of every
+//! network tgac exports (examples, and corpus plans with `TGAC_CORPUS`), the layouts
+//! PLATINUm's executive reads, and the command line.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use tgac::solver::{self, Decision, Options, Verdict};
+use tgac::source::SourceMap;
+use tgac::ta::{Network, Prop, Query};
+use tgac::uppaal::{self, Elaborated};
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn tgac(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_tgac")).args(args).output().unwrap();
+    let s = |b: &[u8]| String::from_utf8_lossy(b).into_owned();
+    (out.status.code().unwrap_or(-1), s(&out.stdout), s(&out.stderr))
+}
+
+fn tmp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("tgac-uppaal-{}-{name}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// Reads a model (`.xml`, or `.xta` with the `.q` beside it) through the library.
+fn read(sm: &mut SourceMap, path: &Path) -> Result<Elaborated, tgac::diagnostic::Diagnostic> {
+    let text = std::fs::read_to_string(path).unwrap();
+    let name = path.file_stem().unwrap().to_string_lossy().into_owned();
+    let file = sm.add(path.display().to_string(), text.clone());
+    if path.extension().is_some_and(|e| e == "xml") {
+        return uppaal::read_xml(file, &name, &text);
+    }
+    let q = path.with_extension("q");
+    let qtext = std::fs::read_to_string(&q).ok();
+    let qfile = qtext.as_ref().map(|t| sm.add(q.display().to_string(), t.clone()));
+    uppaal::read_xta(file, &name, &text, qfile.zip(qtext.as_deref()))
+}
+
+fn verdict(net: &Network, q: &Query) -> Option<Verdict> {
+    let mut opts = Options { max_states: Some(200_000), ..Options::default() };
+    match solver::decide(net, q, &mut opts, true).unwrap() {
+        Decision::Decided { verdict, .. } => Some(verdict),
+        Decision::Unknown { .. } => None,
+    }
+}
+
+#[test]
+fn hand_written_models_have_their_verdicts() {
+    let mut files: Vec<PathBuf> = std::fs::read_dir(root().join("tests/uppaal"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "xml" || e == "xta"))
+        .collect();
+    files.sort();
+    assert!(files.len() >= 10, "{files:?}");
+    for path in files {
+        let text = std::fs::read_to_string(&path).unwrap();
+        let expect: Vec<bool> = text
+            .lines()
+            .find_map(|l| l.split_once("expect:").map(|(_, r)| r.to_string()))
+            .unwrap_or_else(|| panic!("{}: no `expect:` line", path.display()))
+            .split_whitespace()
+            .map(|w| match w {
+                "sat" => true,
+                "unsat" => false,
+                _ => panic!("{}: bad expectation {w}", path.display()),
+            })
+            .collect();
+        let mut sm = SourceMap::new();
+        let m = read(&mut sm, &path).unwrap_or_else(|d| panic!("{}: {d:#?}", path.display()));
+        assert_eq!(m.queries.len(), expect.len(), "{}: queries", path.display());
+        for (i, (q, sat)) in m.queries.iter().zip(expect).enumerate() {
+            let net = uppaal::game_network(&m.net, q);
+            let got = verdict(&net, &q.query);
+            assert_eq!(
+                got,
+                Some(if sat { Verdict::Controllable } else { Verdict::NotControllable }),
+                "{} query {} `{}`",
+                path.display(),
+                i + 1,
+                q.text
+            );
+        }
+    }
+}
+
+/// (model, queries, code, the text the primary label must cover)
+const REFUSALS: &[(&str, &str, &str, &str)] = &[
+    ("double r = 1.5;", "", "E0802", "double"),
+    ("int n = 2.5;", "", "E0802", "2.5"),
+    ("hybrid clock h;", "", "E0803", "hybrid"),
+    ("clock x;\nprocess P() { state a { x' == 2 }; init a; }\nsystem P;", "", "E0803", "'"),
+    ("process P() { state a; init a; }\nsystem P;", "Pr[<=10](<> P.a)", "E0804", "Pr"),
+    ("import \"libm.so\" { int f(); };", "", "E0805", "import"),
+    ("struct { int a; } s;", "", "E0806", "struct"),
+    ("urgent chan u;", "", "E0806", "urgent chan"),
+    (
+        "int n; process P() { state a, b; init a; trans a -> b { assign n = n | 1; }; }\nsystem P;",
+        "",
+        "E0806",
+        "n | 1",
+    ),
+    ("process P() { state a; init a; }\nsystem P;", "control_t*(5): A<> P.a", "E0808", "control_t"),
+    ("process P() { state a; init a; }\nsystem Q;", "", "E0817", "Q"),
+    ("int[0,3] n = 5;", "", "E0811", "n = 5"),
+    (
+        "clock x; bool b;\nprocess P() { state a, c; init a; trans a -> c { guard x > 1 || b; }; }\nsystem P;",
+        "",
+        "E0812",
+        "x",
+    ),
+    (
+        "clock x; int n;\nprocess P() { state a, c; init a; trans a -> c { guard x > n; }; }\nsystem P;",
+        "",
+        "E0812",
+        "n",
+    ),
+    ("clock x;\nprocess P() { state a { x < 5 }; init a; }\nsystem P;", "", "E0813", "x < 5"),
+    (
+        "int[0,5] n;\nvoid f() { while (n < 3) { n++; } }\nprocess P() { state a, b; init a; trans a -> b { assign f(); }; }\nsystem P;",
+        "",
+        "E0814",
+        "n < 3",
+    ),
+    (
+        "int a[2];\nprocess P() { state s, t; init s; trans s -> t { assign a[2] = 1; }; }\nsystem P;",
+        "",
+        "E0815",
+        "a[2]",
+    ),
+    (
+        "process P(const int k) { state a; init a; }\nQ = P(1, 2);\nsystem Q;",
+        "",
+        "E0816",
+        "Q = P(1, 2);",
+    ),
+    ("process P() { state a; init a; }\nsystem P;", "control: A<> P.nowhere", "E0819", "P.nowhere"),
+    (
+        "clock x; int[0,1] n;\nvoid r() { if (n > 0) x = 0; }\nprocess P() { state a, b; init a; trans a -> b { assign r(); }; }\nsystem P;",
+        "",
+        "E0820",
+        "x = 0",
+    ),
+    (
+        "int[0,3] a; int[0,3] b;\nvoid swap() { int t = a; a = b; b = t; }\nprocess P() { state s, t; init s; trans s -> t { assign swap(); }; }\nsystem P;",
+        "",
+        "E0821",
+        "t",
+    ),
+    ("process P() { state a; init a; trans a -> { }; }", "", "E0801", "{"),
+    ("process P() { state a; init b; }", "", "E0810", "b"),
+    (
+        "int n;\nprocess P() { state a, b; init a; trans a -> b { guard m > 0; }; }\nsystem P;",
+        "",
+        "E0810",
+        "m",
+    ),
+];
+
+#[test]
+fn constructs_outside_the_subset_are_refused_where_they_are() {
+    for &(model, queries, code, at) in REFUSALS {
+        let mut sm = SourceMap::new();
+        let f = sm.add("m.xta", model);
+        let q = sm.add("m.q", queries);
+        let qs = (!queries.is_empty()).then_some((q, queries));
+        let err = match uppaal::read_xta(f, "m", model, qs) {
+            Err(d) => d,
+            Ok(_) => panic!("`{model}` / `{queries}` was accepted"),
+        };
+        assert_eq!(err.code, code, "`{model}` / `{queries}`: {err:#?}");
+        assert!(tgac::diagnostic::lookup(code).is_some(), "{code} has no explanation");
+        let span = err.primary_span().unwrap_or_else(|| panic!("{code} has no location"));
+        let covered = sm.get(span.file).slice(span);
+        assert!(covered.contains(at), "{code}: points at `{covered}`, not at `{at}` in `{model}`");
+    }
+}
+
+#[test]
+fn xml_refusals_are_located_too() {
+    let cases = [
+        (
+            "<nta><template><name>P</name><location id=\"a\"><name>a</name></location><branchpoint id=\"b\"/><init ref=\"a\"/></template><system>system P;</system></nta>",
+            "E0804",
+        ),
+        (
+            "<nta><template><name>P</name><location id=\"a\"><name>a</name></location><init ref=\"z\"/></template></nta>",
+            "E0818",
+        ),
+        ("<nta><declaration>int x</declaration>", "E0818"),
+    ];
+    for (xml, code) in cases {
+        let mut sm = SourceMap::new();
+        let f = sm.add("m.xml", xml);
+        let err = uppaal::read_xml(f, "m", xml).err().unwrap_or_else(|| panic!("{xml} accepted"));
+        assert_eq!(err.code, code, "{xml}: {err:#?}");
+        assert!(err.primary_span().is_some(), "{code} not located");
+    }
+}
+
+/// A network with origins dropped and conjunctions/disjunctions of queries flattened.
+fn normal(net: &Network) -> Network {
+    let mut n = net.clone();
+    n.name.clear();
+    n.clocks.iter_mut().for_each(|c| c.origin = Default::default());
+    n.vars.iter_mut().for_each(|v| v.origin = Default::default());
+    n.channels.iter_mut().for_each(|c| c.origin = Default::default());
+    for a in &mut n.automata {
+        a.origin = Default::default();
+        a.locations.iter_mut().for_each(|l| l.origin = Default::default());
+        a.edges.iter_mut().for_each(|e| e.origin = Default::default());
+    }
+    for q in &mut n.queries {
+        match q {
+            Query::Reach { goal } => flatten(goal),
+            Query::Safety { safe } => flatten(safe),
+            Query::Until { safe, goal } | Query::WeakUntil { safe, goal } => {
+                flatten(safe);
+                flatten(goal);
+            }
+        }
+    }
+    n
+}
+
+fn flatten(p: &mut Prop) {
+    match p {
+        Prop::Not(q) => flatten(q),
+        Prop::And(_) | Prop::Or(_) => {
+            let and = matches!(p, Prop::And(_));
+            let (Prop::And(qs) | Prop::Or(qs)) = p else { unreachable!() };
+            let mut out = Vec::new();
+            for mut q in std::mem::take(qs) {
+                flatten(&mut q);
+                match q {
+                    Prop::And(inner) if and => out.extend(inner),
+                    Prop::Or(inner) if !and => out.extend(inner),
+                    q => out.push(q),
+                }
+            }
+            *qs = out;
+        }
+        _ => {}
+    }
+}
+
+/// Builds `files` with `args`, reads the JSON, XML and XTA (+ .q) written back, and
+/// compares the networks and (with `solve`) the verdicts of every query.
+fn round_trip(label: &str, files: &[PathBuf], args: &[&str], solve: bool) {
+    let dir = tmp(&label.replace(['/', ' '], "_"));
+    let mut cmd: Vec<String> = vec!["build".into()];
+    cmd.extend(files.iter().map(|f| f.display().to_string()));
+    cmd.extend(args.iter().map(|a| a.to_string()));
+    cmd.extend(["-o".into(), dir.display().to_string(), "--emit".into(), "json,xml,xta,q".into()]);
+    let cmd: Vec<&str> = cmd.iter().map(String::as_str).collect();
+    let (code, _, err) = tgac(&cmd);
+    assert_eq!(code, 0, "{label}: {err}");
+    let stem = files.last().unwrap().file_stem().unwrap().to_string_lossy().into_owned();
+    let json = std::fs::read_to_string(dir.join(format!("{stem}.json"))).unwrap();
+    let original = tgac::export::read_json(&json).unwrap();
+    for ext in ["xml", "xta"] {
+        let path = dir.join(format!("{stem}.{ext}"));
+        let mut sm = SourceMap::new();
+        let m = read(&mut sm, &path).unwrap_or_else(|d| {
+            let text = tgac::diagnostic::render_terminal(&[d], &sm, true);
+            panic!("{label} {ext}: {text}")
+        });
+        assert_eq!(
+            normal(&m.net),
+            normal(&original),
+            "{label}: {ext} reads back to another network"
+        );
+        for (i, q) in original.queries.iter().enumerate().filter(|_| solve) {
+            let (a, b) = (verdict(&original, q), verdict(&m.net, &m.queries[i].query));
+            assert_eq!(a, b, "{label} {ext}: query {} has another verdict", i + 1);
+        }
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn exported_examples_read_back_equal() {
+    let ex = root().join("examples");
+    let pairs = [
+        ("stnu/stnu.ddl", "stnu/dc.plan"),
+        ("stnu/stnu.ddl", "stnu/not_dc.plan"),
+        ("rover/rover.ddl", "rover/rover_1p1w.plan"),
+        ("rover/rover.ddl", "rover/rover_1p2w.plan"),
+        ("rover/rover.ddl", "rover/rover_2p1w.plan"),
+        ("rover/rover.ddl", "rover/rover_2p2w.plan"),
+    ];
+    for (d, p) in pairs {
+        for enc in ["paper", "plan2tiga"] {
+            let files = [ex.join(d), ex.join(p)];
+            round_trip(&format!("{p} {enc}"), &files, &["--encoding", enc], true);
+        }
+    }
+}
+
+#[test]
+fn exported_corpus_plans_read_back_equal() {
+    let Ok(corpus) = std::env::var("TGAC_CORPUS") else {
+        println!("skipped: TGAC_CORPUS unset");
+        return;
+    };
+    let plans = Path::new(&corpus).join("platinum/plans");
+    let mut files: Vec<PathBuf> = std::fs::read_dir(plans.join("examples"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "plan"))
+        .filter(|p| !p.ends_with("Errore.plan"))
+        .collect();
+    files.sort();
+    for p in &files {
+        let args = ["--encoding", "plan2tiga"];
+        round_trip(&p.display().to_string(), std::slice::from_ref(p), &args, true);
+    }
+    let domain = Path::new(&corpus).join("platinum/goac/dom/GOAC-Domain-PM3-controll2_20flex.ddl");
+    for e in std::fs::read_dir(plans.join("goac")).unwrap() {
+        let p = e.unwrap().path();
+        if p.file_name().unwrap().to_string_lossy().starts_with("20160524_180149") {
+            // Equal networks (origins aside) solve alike; this one takes minutes in debug.
+            round_trip(&p.display().to_string(), &[domain.clone(), p.clone()], &[], false);
+        }
+    }
+}
+
+/// What PLATINUm's strategy loader reads: after the marker line, the initial
+/// locations `( a.l b.m ) ` (it drops the first character and the last three) and the
+/// clock equalities `(x==y && y==0)`; in the `.xta`, after a `-u->` line (which has
+/// the `{`), the line with `assign` and one assignment a line while lines hold `:=`.
+#[test]
+fn platinum_executive_layouts() {
+    let model = root().join("tests/uppaal/clockdiff.xta");
+    let dir = tmp("platinum");
+    let strat = dir.join("s.txt");
+    let (code, out, err) = tgac(&[
+        "solve",
+        model.to_str().unwrap(),
+        "--query",
+        "2",
+        "--strategy",
+        strat.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    assert_eq!(out, "Verifying property 2 at line 2\n -- Property is satisfied.\n");
+    let text = std::fs::read_to_string(&strat).unwrap();
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(lines[0], "Verifying property 2 at line 2");
+    assert_eq!(lines[1], " -- Property is satisfied.");
+    let at = lines.iter().position(|l| l.contains("gameInfoPlayInitial state:")).unwrap();
+    assert_eq!(lines[at], "$v_gameInfoPlayInitial state:");
+    let locs = lines[at + 1];
+    assert!(locs.starts_with("( ") && locs.ends_with(" ) "), "`{locs}`");
+    assert_eq!(locs[1..locs.len() - 3].trim(), "Game.s0");
+    assert_eq!(lines[at + 2], "(x==y && y==0)");
+    assert!(lines[at + 3..].iter().any(|l| l.starts_with("Strategy to win:")));
+    assert!(lines.iter().any(|l| l.starts_with("State: ( ") && l.ends_with(" ) ")));
+    // The XTA of a plan: nature's resets one a line after the `-u->` line.
+    let Ok(corpus) = std::env::var("TGAC_CORPUS") else {
+        println!("skipped (the plan part): TGAC_CORPUS unset");
+        return;
+    };
+    let plan = Path::new(&corpus).join("platinum/plans/examples/observation.plan");
+    let (code, _, err) = tgac(&[
+        "build",
+        plan.to_str().unwrap(),
+        "--encoding",
+        "plan2tiga",
+        "-o",
+        dir.to_str().unwrap(),
+        "--emit",
+        "xta",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let xta = std::fs::read_to_string(dir.join("observation.xta")).unwrap();
+    let resets = nature_resets(&xta);
+    let theirs = nature_resets(&std::fs::read_to_string(plan.with_extension("xta")).unwrap());
+    assert_eq!(resets, theirs, "tgac's and plan2tiga's nature resets as the executive reads them");
+    assert!(!resets.is_empty());
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// (from, to, [(clock, value)]) of every `-u->` edge, read the way the loader does.
+fn nature_resets(xta: &str) -> Vec<(String, String, Vec<(String, String)>)> {
+    let lines: Vec<&str> = xta.lines().collect();
+    let mut out = Vec::new();
+    let mut i = 0;
+    while i < lines.len() {
+        let l = lines[i];
+        i += 1;
+        if !l.contains("-u->") {
+            continue;
+        }
+        let from = l[..l.find('-').unwrap()].trim().to_string();
+        let to = l[l.find('>').unwrap() + 1..l.find('{').expect("`{` on the -u-> line")]
+            .trim()
+            .to_string();
+        while !lines[i].contains("assign") {
+            i += 1;
+        }
+        let mut rs = Vec::new();
+        while lines[i].contains(":=") {
+            let (lhs, rhs) = lines[i].split_once(":=").unwrap();
+            let clock = lhs.split_whitespace().find(|w| w.contains("_clock")).unwrap_or("none");
+            let v = if rhs.contains('0') {
+                "0"
+            } else if rhs.contains('H') {
+                "H"
+            } else {
+                "?"
+            };
+            rs.push((clock.replace("_clock", ""), v.to_string()));
+            i += 1;
+        }
+        rs.sort();
+        out.push((from, to, rs));
+    }
+    out.sort();
+    out
+}
+
+#[test]
+fn command_line_answers_like_verifytga() {
+    let model = root().join("tests/uppaal/plain.xta");
+    let (code, out, err) = tgac(&["solve", model.to_str().unwrap(), "--all-queries"]);
+    assert_eq!(code, 0, "{err}");
+    let verdicts: Vec<&str> = out.lines().filter(|l| l.starts_with(" -- ")).collect();
+    assert_eq!(verdicts.len(), 6, "{out}");
+    assert!(
+        out.starts_with("Verifying property 1 at line 2\n -- Property is satisfied.\n"),
+        "{out}"
+    );
+    assert!(
+        out.contains("Verifying property 2 at line 3\n -- Property is not satisfied.\n"),
+        "{out}"
+    );
+    let (code, out, _) =
+        tgac(&["solve", model.to_str().unwrap(), "--query", "4", "--format", "json"]);
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(out.trim()).unwrap();
+    assert_eq!(
+        (v["query"].as_u64(), v["line"].as_u64(), v["satisfied"].as_bool()),
+        (Some(4), Some(5), Some(true))
+    );
+    // An XTA without a .q and no --queries: E0822; --queries gives them.
+    let dir = tmp("cli");
+    let lone = dir.join("lone.xta");
+    std::fs::copy(&model, &lone).unwrap();
+    let (code, _, err) = tgac(&["solve", lone.to_str().unwrap()]);
+    assert_eq!(code, 1);
+    assert!(err.contains("E0822"), "{err}");
+    let q = model.with_extension("q");
+    let (code, out, _) =
+        tgac(&["solve", lone.to_str().unwrap(), "--queries", q.to_str().unwrap(), "--query", "5"]);
+    assert_eq!(
+        (code, out.as_str()),
+        (0, "Verifying property 5 at line 6\n -- Property is not satisfied.\n")
+    );
+    // A refusal on the command line: coded and located in the file.
+    let bad = dir.join("bad.xta");
+    std::fs::write(&bad, "double d;\nprocess P() { state a; init a; }\nsystem P;\n").unwrap();
+    let (code, _, err) = tgac(&["solve", bad.to_str().unwrap(), "--error-format", "json"]);
+    assert_eq!(code, 1);
+    assert!(err.contains("\"code\":\"E0802\"") && err.contains("\"line\":1"), "{err}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
