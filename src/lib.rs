@@ -17,6 +17,7 @@ pub mod plan;
 pub mod sema;
 pub mod solver;
 pub mod source;
+pub mod stnu;
 pub mod syntax;
 pub mod ta;
 pub mod uppaal;

@@ -11,14 +11,12 @@ use crate::uppaal::{self, Elaborated};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-/// True when the inputs are one UPPAAL model (by extension, or XML content).
+/// True when the inputs are one UPPAAL model: an `.xta` file, or an `<nta>` XML
+/// document (whatever its name; a GraphML `.xml` is not one).
 pub fn is_uppaal(files: &[PathBuf]) -> bool {
     let [f] = files else { return false };
-    match f.extension().and_then(|e| e.to_str()) {
-        Some("xta") => true,
-        Some("xml") => true,
-        _ => std::fs::read_to_string(f).is_ok_and(|t| uppaal::is_xml(&t)),
-    }
+    f.extension().is_some_and(|e| e == "xta")
+        || std::fs::read_to_string(f).is_ok_and(|t| uppaal::is_xml(&t))
 }
 
 macro_rules! out {
@@ -31,8 +29,7 @@ macro_rules! out {
 /// Reads the model given (with its queries) into the session's sources.
 pub fn load(args: &Args, session: &mut Session) -> Option<Elaborated> {
     let path = &args.files[0];
-    let file =
-        super::io::read_source(&mut session.sources, path).map_err(|d| session.report([d])).ok()?;
+    let file = super::io::read_source(session, path)?;
     let name = path.file_stem().map_or("model".into(), |s| s.to_string_lossy().into_owned());
     let text = session.sources.get(file).text.clone();
     let read = if uppaal::is_xml(&text) {
@@ -41,11 +38,7 @@ pub fn load(args: &Args, session: &mut Session) -> Option<Elaborated> {
         let qpath =
             args.queries.clone().or_else(|| Some(path.with_extension("q")).filter(|q| q.exists()));
         let qfile = match &qpath {
-            Some(q) => Some(
-                super::io::read_source(&mut session.sources, q)
-                    .map_err(|d| session.report([d]))
-                    .ok()?,
-            ),
+            Some(q) => Some(super::io::read_source(session, q)?),
             None => None,
         };
         let qtext = qfile.map(|q| (q, session.sources.get(q).text.clone()));
