@@ -849,6 +849,9 @@ mod cli {
                 &format!("{root}/examples/{plan}"),
                 "--strategy",
                 out_file.to_str().unwrap(),
+                // the zone solver writes TIGA's text form (`auto` picks the STNU path here)
+                "--algorithm",
+                "zones",
             ]);
             assert_eq!(code, 0, "{plan}: {err}");
             assert_eq!(out.lines().next(), Some(expected), "{plan}: {out}");
