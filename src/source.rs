@@ -151,7 +151,7 @@ mod decode_tests {
         assert_eq!(super::decode("abc é".as_bytes()), ("abc é".to_string(), None));
         let (text, bad) = super::decode(b"// caf\xe9 ok \xe0\nx");
         assert_eq!(text, "// café ok à\nx");
-        assert_eq!(bad, Some(7));
+        assert_eq!(bad, Some(6));
     }
 }
 

@@ -51,8 +51,11 @@ fn timeline_overlap(plan: &Plan, stn: &Stn, tl: usize) -> Option<Diagnostic> {
                 let yx = before(plan, &relaxed, y, x).err()?;
                 Some((x, y, xy, yx))
             });
-            let (x, y, xy, yx) = pair.unwrap_or((last(a), b[0], ab, ba));
-            return Some(diagnostic(plan, tl, (x, y), &xy, &yx));
+            let (x, y, xy, yx) = match pair {
+                Some((x, y, xy, yx)) => (vec![x], vec![y], xy, yx),
+                None => (a.clone(), b.clone(), ab, ba),
+            };
+            return Some(diagnostic(plan, tl, (&x, &y), &xy, &yx));
         }
     }
     None
@@ -78,22 +81,22 @@ fn before(plan: &Plan, stn: &Stn, x: usize, y: usize) -> Result<(), (Stn, Negati
 fn diagnostic(
     plan: &Plan,
     tl: usize,
-    (x, y): (usize, usize),
+    (x, y): (&[usize], &[usize]),
     xy: &(Stn, NegativeCycle),
     yx: &(Stn, NegativeCycle),
 ) -> Diagnostic {
-    let (nx, ny) = (token_name(plan, x), token_name(plan, y));
+    let (nx, ny) = (run_name(plan, x), run_name(plan, y));
     let name = &plan.timelines[tl].name;
     let span =
         |g: usize| plan.token_at(g).and_then(|(t, k)| plan.timelines[t].tokens[k].origin.span);
     let mut d = Diagnostic::error(
         "E0331",
         format!(
-            "`{nx}` and `{ny}` must overlap on `{name}`: no order of the timeline's tokens can hold"
+            "{nx} and {ny} must overlap on `{name}`: no order of the timeline's tokens can hold"
         ),
     );
     let mut labelled = Vec::new();
-    for (g, n) in [(x, &nx), (y, &ny)] {
+    for (g, n) in [(x[0], &nx), (y[0], &ny)] {
         if let Some(s) = span(g) {
             d = if labelled.is_empty() { d.at(s, n.clone()) } else { d.also(s, n.clone()) };
             labelled.push(s);
@@ -108,7 +111,7 @@ fn diagnostic(
         }
     }
     let fails = |(stn, cycle): &(Stn, NegativeCycle), a: &str, b: &str| {
-        format!("`{a}` cannot end before `{b}` starts: {}", cycle.chain(stn))
+        format!("{a} cannot end before {b} starts: {}", cycle.chain(stn))
     };
     d.note(fails(xy, &nx, &ny))
         .note(fails(yx, &ny, &nx))
@@ -117,4 +120,15 @@ fn diagnostic(
              these two to share time, whatever the order of `{name}`'s tokens"
         ))
         .help("the plan is malformed: drop or correct one of these relations")
+}
+
+/// "`pm 1`", or "the chain `pm 16` … `pm 15`" for a run of joined tokens.
+fn run_name(plan: &Plan, run: &[usize]) -> String {
+    match run {
+        [one] => format!("`{}`", token_name(plan, *one)),
+        [first, .., last] => {
+            format!("the chain `{}` … `{}`", token_name(plan, *first), token_name(plan, *last))
+        }
+        [] => String::new(),
+    }
 }

@@ -1,24 +1,26 @@
 //! Timeline reading: the order of a timeline's tokens and where each one starts.
 //!
-//! A plan file says in one of two ways that a token starts where another ends:
-//! - by relations: `MEETS` (or `MET_BY`) between two tokens of one timeline, as
-//!   PLATINUm's exports write every join (the 2016 GOAC plans and the grid plans). A
-//!   timeline with such relations is read as its MEETS chains: a token starts where the
-//!   token its MEETS names ends, wherever it is listed. A token no chain joins to a
-//!   predecessor (the first of a chain, a token outside every chain) may start after
-//!   the token before it ends: an unallocated interval lies between, as long as the
-//!   relations decide. Chains are ordered by the earliest start of their first token
-//!   that the plan's constraints allow (then by listing); W0331 says when this order is
-//!   not the one listed.
-//! - by listing (the plan2tiga examples, hand-written plans, PLATINUm's current
-//!   exporter, which leaves out MEETS within a timeline): a timeline without such
-//!   relations is read in its listing order, each token starting where the one listed
-//!   before it ends. Gaps are written as `unallocated` tokens.
+//! A timeline's tokens are read as chains: a token starts where the token before it
+//! in its chain ends. The joins come from the file in one of two ways:
+//! - *written*: PLATINUm's exports (the 2016 GOAC plans, the grid plans) write a
+//!   `MEETS` (or `MET_BY`) between two tokens of a timeline for every join, and list
+//!   tokens in any order. A plan *writes its joins* when such relations join at least
+//!   half of its pairs of consecutive tokens. Then only they join: a token no MEETS
+//!   joins to a predecessor (the first of a chain, a token outside every chain, the
+//!   first token of a timeline) may start after the token before it ends — an
+//!   unallocated interval lies between, its length decided by the relations.
+//! - *listed* (the plan2tiga examples, hand-written plans, PLATINUm's current exporter,
+//!   which leaves out MEETS within a timeline): after the MEETS the file writes, each
+//!   token is joined to the one listed before it where neither already has another
+//!   join; the chains so formed follow one another with no gap, and the first token
+//!   starts at time 0 — unless a `MEETS`/`MET_BY` relation
+//!   joins its start to the end of a token of another timeline, which then decides it.
+//!   Gaps are written as `unallocated` tokens.
 //!
-//! The first token of a timeline starts at time 0 — unless the plan writes its joins
-//! (it has a MEETS within some timeline: then a start at 0 would be written too, and
-//! is not), or a `MEETS`/`MET_BY` relation joins the first token's start to the end of a
-//! token of another timeline; then an unallocated interval may lie before it.
+//! Chains follow one another in the order their first tokens are listed; W0331 says
+//! where this order is not the listing. A MEETS that would give a token a second
+//! predecessor or successor, or close a cycle, stays a plain relation (the temporal
+//! network then finds the overlap it forces: E0331).
 //!
 //! [`read_timelines`] applies this to a plan (both syntaxes), setting
 //! [`Token::joined`](crate::ir::Token::joined) and reordering tokens;
@@ -26,7 +28,7 @@
 //! lowerings need.
 
 use crate::diagnostic::Diagnostic;
-use crate::ir::stn::{Stn, token_name};
+use crate::ir::stn::token_name;
 use crate::ir::{Interval, Plan, RelationLibrary, Token, TokenPoint};
 use crate::source::Origin;
 
@@ -34,22 +36,26 @@ use crate::source::Origin;
 /// them (see the module documentation); W0331 where a chain's order is not the
 /// listing's. Relations are renumbered with the tokens.
 pub fn read_timelines(plan: &mut Plan) -> Vec<Diagnostic> {
-    let links = same_timeline_links(plan);
-    let writes_joins = links.iter().any(|l| !l.is_empty());
-    let chains: Vec<Vec<Vec<usize>>> = (0..plan.timelines.len())
-        .map(|tl| chains(plan.timelines[tl].tokens.len(), &links[tl]))
-        .collect();
-    let starts = if writes_joins { earliest_starts(plan, &chains) } else { None };
+    let mut links = same_timeline_links(plan);
+    let writes_joins = writes_its_joins(plan, &links);
     let mut diags = Vec::new();
     let mut orders = Vec::new();
-    for (tl, mut cs) in chains.into_iter().enumerate() {
-        if links[tl].is_empty() {
-            orders.push(listed_order(plan, tl, writes_joins));
-            continue;
+    for (tl, links) in links.iter_mut().enumerate() {
+        let n = plan.timelines[tl].tokens.len();
+        if !writes_joins {
+            // listing joins neighbours, after the MEETS that the file writes
+            links.extend((1..n).map(|k| (k - 1, k, usize::MAX)));
         }
-        cs.sort_by_key(|c| (starts.as_ref().map(|s| s[tl][c[0]]), c[0]));
-        let order: Vec<(usize, bool)> =
-            cs.iter().flat_map(|c| c.iter().enumerate().map(|(i, &k)| (k, i > 0))).collect();
+        // chains in the order their first tokens are listed
+        let chains = chains(n, links);
+        // listed, every token follows the one before it; written, only the chains join
+        let mut order: Vec<(usize, bool)> = chains
+            .iter()
+            .flat_map(|c| c.iter().enumerate().map(|(i, &k)| (k, i > 0 || !writes_joins)))
+            .collect();
+        if let Some(first) = order.first_mut() {
+            first.1 = !writes_joins && !start_decided(plan, plan.token_index(tl, first.0));
+        }
         if order.iter().enumerate().any(|(i, (k, _))| i != *k) {
             diags.push(disagreement(plan, tl, &order));
         }
@@ -57,6 +63,25 @@ pub fn read_timelines(plan: &mut Plan) -> Vec<Diagnostic> {
     }
     *plan = reordered(plan, &orders);
     diags
+}
+
+/// Does the plan write its joins, as PLATINUm's exports do? When MEETS relations join at
+/// least half of the pairs of consecutive tokens of its timelines (a hand-written plan
+/// may add a MEETS or two to a listing; an export writes one per join).
+fn writes_its_joins(plan: &Plan, links: &[Vec<(usize, usize, usize)>]) -> bool {
+    let pairs: usize = plan.timelines.iter().map(|t| t.tokens.len().saturating_sub(1)).sum();
+    let joined: usize = links.iter().map(Vec::len).sum();
+    joined > 0 && 2 * joined >= pairs
+}
+
+/// Does a MEETS/MET_BY relation with a token of another timeline decide the start of
+/// token `g`?
+fn start_decided(plan: &Plan, g: usize) -> bool {
+    plan.relations.iter().any(|r| match RelationLibrary::normalise(&r.name).as_str() {
+        "meets" => r.target == Some(g),
+        "met-by" => r.reference == g && r.target.is_some(),
+        _ => false,
+    })
 }
 
 /// Per timeline, the MEETS joins `(before, after, relation)` between two of its tokens
@@ -80,8 +105,8 @@ fn same_timeline_links(plan: &Plan) -> Vec<Vec<(usize, usize, usize)>> {
     links
 }
 
-/// The MEETS chains of a timeline of `n` tokens, each in order, listed by their first
-/// token. A join that would give a token a second predecessor or successor, or close a
+/// The chains of a timeline of `n` tokens joined by `links`, each in order, listed by
+/// their first token. A join that would give a token a second predecessor or successor, or close a
 /// cycle, is left to the temporal network as a plain relation (where it makes two
 /// tokens overlap, the plan check says so: E0331).
 fn chains(n: usize, links: &[(usize, usize, usize)]) -> Vec<Vec<usize>> {
@@ -117,44 +142,6 @@ fn reaches(succ: &[Option<usize>], from: usize, to: usize) -> bool {
             None => return false,
         }
     }
-}
-
-/// Listing order; every token joined, the first to time 0 unless the plan writes its
-/// joins (`free_first`) or a MEETS/MET_BY relation with a token of another timeline
-/// decides its start.
-fn listed_order(plan: &Plan, tl: usize, free_first: bool) -> Vec<(usize, bool)> {
-    let n = plan.timelines[tl].tokens.len();
-    let first = (n > 0).then(|| plan.token_index(tl, 0));
-    let decided = free_first
-        || first.is_some_and(|f| {
-            plan.relations.iter().any(|r| match RelationLibrary::normalise(&r.name).as_str() {
-                "meets" => r.target == Some(f),
-                "met-by" => r.reference == f && r.target.is_some(),
-                _ => false,
-            })
-        });
-    (0..n).map(|k| (k, k > 0 || !decided)).collect()
-}
-
-/// The earliest start of every token (per timeline, by position) that the plan's
-/// constraints allow with the chains joined and no order between chains; `None` when
-/// those constraints are already inconsistent (the plan check reports it).
-fn earliest_starts(plan: &Plan, chains: &[Vec<Vec<usize>>]) -> Option<Vec<Vec<i64>>> {
-    let orders: Vec<Vec<(usize, bool)>> = chains
-        .iter()
-        .map(|cs| cs.iter().flat_map(|c| c.iter().enumerate().map(|(i, &k)| (k, i > 0))).collect())
-        .collect();
-    let provisional = reordered(plan, &orders);
-    let mut stn = Stn::from_plan(&provisional, None, None);
-    stn.constraints.retain(|c| c.gap.is_none());
-    let tight = stn.propagate().ok()?;
-    let mut out: Vec<Vec<i64>> = plan.timelines.iter().map(|t| vec![0; t.tokens.len()]).collect();
-    for (tl, order) in orders.iter().enumerate() {
-        for (pos, &(k, _)) in order.iter().enumerate() {
-            out[tl][k] = tight.start[provisional.token_index(tl, pos)].lb;
-        }
-    }
-    Some(out)
 }
 
 /// W0331: the MEETS chains order the timeline otherwise than its listing.
