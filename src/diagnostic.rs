@@ -147,17 +147,19 @@ pub const CODES: &[CodeInfo] = &[
         title: "expected exactly one plan",
         explanation: "`tgac build`, `tgac solve` and `tgac dump --stage ta` work on one plan: \
                       give one domain (.ddl) and one plan, either a tgac PLAN unit or PLATINUm plan \
-                      text, or a PLATINUm plan alone with `--encoding plan2tiga`.",
+                      text, or a plan alone (either encoding: the paper's reads the domain it \
+                      needs from the plan, `--encoding plan2tiga` needs none).",
     },
     CodeInfo {
         code: "E0006",
         title: "a plan without a usable domain",
-        explanation: "Building or solving a plan with the paper's encoding needs its domain, \
-                      grounded into state variables. A PLAN unit names its domain; a PLATINUm \
-                      plan, which names none, uses the only domain given. Give the domain's .ddl \
-                      file, and fix the errors reported on it. Only the plan2tiga encoding \
-                      (`--encoding plan2tiga`) lowers a PLATINUm plan given with no domain at all; \
-                      a domain that is given must still serve the plan.",
+        explanation: "A domain was given but it does not serve the plan: a PLAN unit names its \
+                      domain and that one was not given (or did not ground into state \
+                      variables), or several domains were given for a PLATINUm plan, which \
+                      names none and uses the only domain given. Give the right domain's .ddl \
+                      file and fix the errors reported on it, or give the plan alone: both \
+                      encodings lower a plan given with no domain at all (the paper's over the \
+                      domain the plan implies, see docs/encoding.md).",
     },
 ];
 

@@ -621,7 +621,16 @@ fn a_released_trigger_is_not_checked_against_its_synchronization() {
         &[V("Visible", iv(1, INF), false, &["None"]), V("None", iv(1, INF), false, &["Visible"])],
     ));
     let body = SyncBody {
-        targets: vec![SyncTarget { var: "w".into(), sv: 2, value: 0, flag: None, origin: o("w") }],
+        trigger_args: Vec::new(),
+        constraints: Vec::new(),
+        targets: vec![SyncTarget {
+            var: "w".into(),
+            sv: 2,
+            value: 0,
+            flag: None,
+            args: Vec::new(),
+            origin: o("w"),
+        }],
         relations: vec![during_rel()],
         origin: o("body"),
     };

@@ -1,6 +1,7 @@
 //! `tgac build DOMAIN.ddl PLAN -o DIR`: lowers a plan over its domain to a network of
-//! timed game automata and writes it (`--emit xml,q,xta,dot,json`). `tgac build PLAN
-//! --encoding plan2tiga` lowers a plan alone, as the plan2tiga translator does.
+//! timed game automata and writes it (`--emit xml,q,xta,dot,json`). `tgac build PLAN`
+//! lowers a plan alone: with the paper encoding over the domain the plan implies (the
+//! default), or with `--encoding plan2tiga` as the plan2tiga translator does.
 
 use super::Session;
 use crate::diagnostic::Diagnostic;
@@ -18,7 +19,7 @@ pub enum EncodingArg {
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
-    /// `DOMAIN.ddl PLAN`, or `PLAN` alone with `--encoding plan2tiga`. The plan is a
+    /// `DOMAIN.ddl PLAN`, or `PLAN` alone (either encoding). The plan is a
     /// tgac PLAN unit or a PLATINUm plan (recognised by content).
     #[arg(required = true, num_args = 1..=2, value_name = "[DOMAIN] PLAN")]
     pub files: Vec<PathBuf>,
@@ -122,15 +123,14 @@ pub fn stats_line(net: &crate::ta::Network) -> String {
     )
 }
 
-/// Lowers the one plan of a run (see [`super::load::single_plan`]; a plan alone needs
-/// the plan2tiga encoding); problems are reported into the session.
+/// Lowers the one plan of a run (see [`super::load::single_plan`]; a plan alone is
+/// lowered without a domain by either encoding); problems are reported into the session.
 pub(super) fn lower_loaded<'a>(
     session: &mut Session,
     loaded: &'a super::load::Loaded,
     opts: &Options,
 ) -> Option<(crate::ta::Network, &'a super::load::LoadedPlan)> {
-    let needs_domain = opts.encoding == Encoding::Paper;
-    let (domain, p) = match super::load::single_plan(loaded, needs_domain) {
+    let (domain, p) = match super::load::single_plan(loaded, false) {
         Ok(found) => found,
         Err(d) => {
             session.report([d]);

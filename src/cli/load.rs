@@ -155,7 +155,7 @@ fn ground_domain<'a>(
 }
 
 /// The one plan of a run, with its grounded domain, as `build`, `solve` and `dump`
-/// need it. Without `needs_domain` (the plan2tiga encoding) a plan given with no
+/// need it. Without `needs_domain` (both encodings lower a plan alone) a plan given with no
 /// domain at all has none; a domain that was given must serve the plan. Reports a
 /// usage-style diagnostic when there is no plan, several, or no usable domain.
 pub fn single_plan(
@@ -169,7 +169,7 @@ pub fn single_plan(
         )
         .help(
             "give one domain (.ddl) and one plan (tgac PLAN unit or PLATINUm plan text), or a \
-             PLATINUm plan alone with `--encoding plan2tiga`",
+             plan alone",
         ));
     };
     let domain = p.domain.and_then(|i| loaded.domains[i].as_ref());
@@ -180,7 +180,7 @@ pub fn single_plan(
             .at(p.plan.origin.span.unwrap_or_default(), "this plan")
             .help(
                 "give the domain's .ddl file too (a PLATINUm plan uses the only domain given), \
-                 or use `--encoding plan2tiga`, which needs none",
+                 or give the plan alone (its domain is then read from the plan)",
             ));
     }
     Ok((domain, p))

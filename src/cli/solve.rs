@@ -17,7 +17,7 @@ use std::time::Duration;
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
-    /// `NET.json`, `DOMAIN.ddl PLAN`, or `PLAN` alone with `--encoding plan2tiga`.
+    /// `NET.json`, `DOMAIN.ddl PLAN`, or `PLAN` alone.
     #[arg(required = true)]
     pub files: Vec<PathBuf>,
     /// Which query of the network to solve (1 = the first).
@@ -205,8 +205,7 @@ fn print_stats(s: &Stats, peak_kib: Option<u64>) {
 }
 
 /// The network to solve: `NET.json` read as written by `tgac build --emit json`,
-/// `DOMAIN.ddl PLAN` checked and lowered, or `PLAN` alone lowered with the plan2tiga
-/// encoding. Problems are reported into the session.
+/// `DOMAIN.ddl PLAN` checked and lowered, or `PLAN` alone lowered without a domain. Problems are reported into the session.
 pub fn load_network(
     files: &[PathBuf],
     lowering: &crate::ta::lower::Options,
@@ -235,7 +234,7 @@ pub fn load_network(
 fn unsupported() -> Diagnostic {
     Diagnostic::error(
         "E0609",
-        "`tgac solve` takes a network `NET.json`, a domain and a plan, or a plan alone (plan2tiga)",
+        "`tgac solve` takes a network `NET.json`, a domain and a plan, or a plan alone",
     )
 }
 

@@ -134,11 +134,49 @@ pub struct Synchronization {
 
 #[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub struct SyncBody {
+    /// The trigger's arguments in this body (`VALUE GoingTo(?x, ?y)`).
+    #[serde(default)]
+    pub trigger_args: Vec<ParamArg>,
     /// Token variables; token 0 of [`TokenPoint`] is the trigger, token `i` is `targets[i - 1]`.
     pub targets: Vec<SyncTarget>,
     /// Relations as written, each with its reduction to point constraints.
     pub relations: Vec<Relation>,
+    /// Parameter constraints between the arguments (`?x1 = ?x2`, `?a < ?b + 2`).
+    #[serde(default)]
+    pub constraints: Vec<ParamConstraint>,
     pub origin: Origin,
+}
+
+/// An argument of a value in a synchronization: a variable, possibly bound inline
+/// (`?pan = 0`), or a constant.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum ParamArg {
+    Var { name: String, binding: Option<String> },
+    Const(String),
+}
+
+/// `sum(coef * var) + constant  op  0`, or an enumeration comparison written with
+/// symbols: `terms` name variables, `symbols` enumeration literals (then the
+/// constraint is `lhs op rhs` with one term or symbol on each side, `op` `=` or `!=`).
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct ParamConstraint {
+    /// Left side minus right side: `(coefficient, variable)`.
+    pub terms: Vec<(i64, String)>,
+    pub constant: i64,
+    /// Enumeration literals with their sign (+1 left, -1 right).
+    pub symbols: Vec<(i64, String)>,
+    pub op: ParamOp,
+    pub origin: Origin,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum ParamOp {
+    Eq,
+    Ne,
+    Lt,
+    Le,
+    Gt,
+    Ge,
 }
 
 #[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -148,6 +186,9 @@ pub struct SyncTarget {
     pub value: ValueId,
     /// `<!>`: must be a new token; `<?>`: must unify with an existing one; none: either.
     pub flag: Option<char>,
+    /// The value's arguments as written.
+    #[serde(default)]
+    pub args: Vec<ParamArg>,
     pub origin: Origin,
 }
 

@@ -112,10 +112,23 @@ fn body(
             t.span,
             format!("token variable {} on {}", t.var, hir.qualified(t.timeline)),
         );
-        targets.push(ir::SyncTarget { var: t.var.clone(), sv, value, flag: t.flag, origin });
+        targets.push(ir::SyncTarget {
+            var: t.var.clone(),
+            sv,
+            value,
+            flag: t.flag,
+            args: t.args.clone(),
+            origin,
+        });
     }
     let relations = b.relations.iter().filter_map(|r| expand(lib, r)).collect();
-    Some(ir::SyncBody { targets, relations, origin: Origin::new(b.span, "synchronization body") })
+    Some(ir::SyncBody {
+        trigger_args: b.trigger_args.clone(),
+        targets,
+        relations,
+        constraints: b.constraints.clone(),
+        origin: Origin::new(b.span, "synchronization body"),
+    })
 }
 
 pub fn expand(lib: &RelationLibrary, r: &super::hir::RelationH) -> Option<ir::Relation> {

@@ -118,8 +118,12 @@ pub struct SyncH {
 
 #[derive(Clone, Debug, Serialize)]
 pub struct BodyH {
+    /// The trigger's arguments in this body.
+    pub trigger_args: Vec<crate::ir::ParamArg>,
     pub targets: Vec<TargetH>,
     pub relations: Vec<RelationH>,
+    /// The parameter constraints of the body, in the IR's linear form.
+    pub constraints: Vec<crate::ir::ParamConstraint>,
     pub span: Span,
 }
 
@@ -130,6 +134,8 @@ pub struct TargetH {
     /// `None` for resource pseudo-values (`REQUIREMENT`, `PRODUCTION`, `CONSUMPTION`).
     pub value: Option<usize>,
     pub flag: Option<char>,
+    /// The value's arguments as written.
+    pub args: Vec<crate::ir::ParamArg>,
     pub span: Span,
 }
 

@@ -223,3 +223,67 @@ fn check_assignment(
     }
     check_literal(hir, &Literal::Num(n), ty, diags);
 }
+
+/// The arguments of a value as the IR keeps them.
+pub fn ir_args(d: &ast::Decision) -> Vec<crate::ir::ParamArg> {
+    d.args
+        .iter()
+        .map(|a| match a {
+            ParValue::Var { var, binding, .. } => crate::ir::ParamArg::Var {
+                name: var.text.clone(),
+                binding: binding.as_ref().map(literal_text),
+            },
+            ParValue::Literal(l) => crate::ir::ParamArg::Const(literal_text(l)),
+        })
+        .collect()
+}
+
+/// A constant as plans write it: a number in decimal, an enumeration literal by name.
+pub fn literal_text(l: &Literal) -> String {
+    match l {
+        Literal::Num(n) => num_text(n),
+        Literal::Sym(s) => s.text.clone(),
+    }
+}
+
+fn num_text(n: &ast::Num) -> String {
+    match n.kind {
+        NumKind::Int(v) => v.to_string(),
+        NumKind::PosInf => "+INF".into(),
+        NumKind::NegInf => "-INF".into(),
+    }
+}
+
+/// A constraint `lhs op rhs` in the IR's form `lhs - rhs op 0`.
+pub fn ir_constraint(c: &ast::Constraint) -> crate::ir::ParamConstraint {
+    use crate::ir::ParamOp;
+    let mut out = crate::ir::ParamConstraint {
+        terms: Vec::new(),
+        constant: 0,
+        symbols: Vec::new(),
+        op: match c.op {
+            CmpOp::Eq => ParamOp::Eq,
+            CmpOp::Ne => ParamOp::Ne,
+            CmpOp::Lt => ParamOp::Lt,
+            CmpOp::Le => ParamOp::Le,
+            CmpOp::Gt => ParamOp::Gt,
+            CmpOp::Ge => ParamOp::Ge,
+        },
+        origin: crate::source::Origin::new(c.span, "parameter constraint"),
+    };
+    for (side, e) in [(1i64, &c.lhs), (-1, &c.rhs)] {
+        for t in &e.terms {
+            let sign = if t.negative { -side } else { side };
+            match &t.factor {
+                Factor::Var(v) => out.terms.push((sign, v.text.clone())),
+                Factor::Scaled(k, v) => out.terms.push((sign * k, v.text.clone())),
+                Factor::Const(n) => match n.kind {
+                    NumKind::Int(v) => out.constant += sign * v,
+                    _ => out.symbols.push((sign, num_text(n))),
+                },
+                Factor::Sym(s) => out.symbols.push((sign, s.text.clone())),
+            }
+        }
+    }
+    out
+}

@@ -49,7 +49,16 @@ fn sync_rule(
         Some(value)
     };
     let body = statements(hir, &rule.body, &mut scope, Context::Sync, diags);
-    Some((value, BodyH { targets: body.targets, relations: body.relations, span: rule.span }))
+    Some((
+        value,
+        BodyH {
+            trigger_args: params::ir_args(&rule.trigger),
+            targets: body.targets,
+            relations: body.relations,
+            constraints: body.constraints,
+            span: rule.span,
+        },
+    ))
 }
 
 /// Where statements are: a synchronization body (token 0 is the trigger) or a problem.
@@ -63,6 +72,7 @@ pub struct Statements<'a> {
     pub targets: Vec<TargetH>,
     pub decls: Vec<&'a ast::TokenDecl>,
     pub relations: Vec<RelationH>,
+    pub constraints: Vec<crate::ir::ParamConstraint>,
 }
 
 /// Resolves token declarations, then relation uses and constraints (which may
@@ -74,7 +84,12 @@ pub fn statements<'a>(
     ctx: Context,
     diags: &mut Vec<Diagnostic>,
 ) -> Statements<'a> {
-    let mut out = Statements { targets: Vec::new(), decls: Vec::new(), relations: Vec::new() };
+    let mut out = Statements {
+        targets: Vec::new(),
+        decls: Vec::new(),
+        relations: Vec::new(),
+        constraints: Vec::new(),
+    };
     let mut names = Names::new("token variable");
     for st in body {
         if let Statement::Token(t) = st
@@ -92,7 +107,10 @@ pub fn statements<'a>(
                     out.relations.push(r);
                 }
             }
-            Statement::Constraint(c) => params::check_constraint(hir, c, scope, diags),
+            Statement::Constraint(c) => {
+                params::check_constraint(hir, c, scope, diags);
+                out.constraints.push(params::ir_constraint(c));
+            }
             Statement::Token(_) => {}
         }
     }
@@ -147,7 +165,8 @@ fn token(
         params::check_args(hir, &t.value, &params, scope, diags);
         Some(v)
     };
-    Some(TargetH { var: t.id.text.clone(), timeline: tl, value, flag, span: t.span })
+    let args = params::ir_args(&t.value);
+    Some(TargetH { var: t.id.text.clone(), timeline: tl, value, flag, args, span: t.span })
 }
 
 /// `REQUIREMENT(?a)` on a renewable resource, `PRODUCTION(?a)` / `CONSUMPTION(?a)` on a consumable one.

@@ -131,8 +131,7 @@ well-formed; this comes from a hand-written or edited JSON file.",
         code: "E0609",
         title: "unsupported solve input",
         explanation: "`tgac solve` takes one network file (`NET.json`), a domain and a plan \
-(`DOMAIN.ddl PLAN`), or a PLATINUm plan alone (`PLAN --encoding plan2tiga`). The files given are \
-none of these.",
+(`DOMAIN.ddl PLAN`), or a plan alone (`PLAN`, either encoding). The files given are none of these.",
     },
     CodeInfo {
         code: "E0610",

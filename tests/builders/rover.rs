@@ -52,11 +52,14 @@ pub fn rover_domain() -> Domain {
         ),
     ];
     let during = |tgt_sv: usize, tgt_value: usize| SyncBody {
+        trigger_args: Vec::new(),
+        constraints: Vec::new(),
         targets: vec![SyncTarget {
             var: "cd".into(),
             sv: tgt_sv,
             value: tgt_value,
             flag: None,
+            args: Vec::new(),
             origin: o("cd"),
         }],
         relations: vec![rel(
@@ -68,9 +71,25 @@ pub fn rover_domain() -> Domain {
         origin: o("body"),
     };
     let both = |a: (usize, usize), b: (usize, usize)| SyncBody {
+        trigger_args: Vec::new(),
+        constraints: Vec::new(),
         targets: vec![
-            SyncTarget { var: "cd1".into(), sv: a.0, value: a.1, flag: None, origin: o("cd1") },
-            SyncTarget { var: "cd2".into(), sv: b.0, value: b.1, flag: None, origin: o("cd2") },
+            SyncTarget {
+                var: "cd1".into(),
+                sv: a.0,
+                value: a.1,
+                flag: None,
+                args: Vec::new(),
+                origin: o("cd1"),
+            },
+            SyncTarget {
+                var: "cd2".into(),
+                sv: b.0,
+                value: b.1,
+                flag: None,
+                args: Vec::new(),
+                origin: o("cd2"),
+            },
         ],
         relations: vec![
             rel(
@@ -94,6 +113,7 @@ pub fn rover_domain() -> Domain {
         sv: 2,
         value: 1,
         flag: None,
+        args: Vec::new(),
         origin: o("cd3"),
     });
     comm.relations.push(rel("AFTER", 0, Some(3), vec![pc(End(3), Start(0), iv(0, None))]));

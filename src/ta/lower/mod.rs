@@ -37,8 +37,9 @@ pub struct Options {
     pub uncontrollable: Vec<String>,
 }
 
-/// Lowers with the encoding of `opts`. The paper encoding needs the domain; the
-/// plan2tiga one uses it only for controllability when given.
+/// Lowers with the encoding of `opts`. Without a domain the paper encoding reads
+/// what it needs from the plan (`paper::lower_alone`); the plan2tiga one uses the
+/// domain only for controllability when given.
 pub fn lower(
     domain: Option<&Domain>,
     plan: &Plan,
@@ -46,13 +47,7 @@ pub fn lower(
 ) -> (Option<Network>, Vec<Diagnostic>) {
     match (opts.encoding, domain) {
         (Encoding::Paper, Some(d)) => paper::lower(d, plan, opts),
-        (Encoding::Paper, None) => (
-            None,
-            vec![Diagnostic::error(
-                "E0501",
-                "the paper encoding needs a domain for the plan's timelines",
-            )],
-        ),
+        (Encoding::Paper, None) => paper::lower_alone(plan, opts),
         (Encoding::Plan2tiga, d) => plan2tiga::lower(d, plan, opts),
     }
 }

@@ -25,7 +25,9 @@ use crate::source::Origin;
 use crate::ta::*;
 use std::collections::BTreeMap;
 
+mod alone;
 mod observer;
+mod syncs;
 
 /// A condition that must hold when event `at` happens: `since` happened at least `gap` before.
 #[derive(Clone, Debug)]
@@ -74,6 +76,9 @@ struct Lowering<'a> {
     /// and the state variable is released.
     release: BTreeMap<usize, ChanId>,
     violation: Option<ChanId>,
+    /// Synchronizations that no choice of the plan's tokens meets: an unguarded
+    /// Observer edge to `ERR` each (see `syncs`).
+    broken: Vec<Origin>,
     lower_bounds: Vec<LowerBound>,
     deadlines: Vec<Deadline>,
     event_clock: BTreeMap<Event, ClockId>,
@@ -86,8 +91,27 @@ struct Lowering<'a> {
 
 /// Lowers `plan` over `domain` to the paper's network.
 pub fn lower(domain: &Domain, plan: &Plan, opts: &Options) -> (Option<Network>, Vec<Diagnostic>) {
-    let (res, mut diags) = resolve(domain, plan, opts);
+    let (res, diags) = resolve(domain, plan, opts);
     let Some(res) = res else { return (None, diags) };
+    lower_resolved(domain, plan, res, diags, opts)
+}
+
+/// Lowers a plan given alone: over the domain it implies (see [`alone`]).
+pub fn lower_alone(plan: &Plan, opts: &Options) -> (Option<Network>, Vec<Diagnostic>) {
+    let (domain, res, diags) = alone::domain_of_plan(plan, opts);
+    if crate::diagnostic::has_errors(&diags) {
+        return (None, diags);
+    }
+    lower_resolved(&domain, plan, res, diags, opts)
+}
+
+fn lower_resolved(
+    domain: &Domain,
+    plan: &Plan,
+    res: Resolution,
+    mut diags: Vec<Diagnostic>,
+    opts: &Options,
+) -> (Option<Network>, Vec<Diagnostic>) {
     if plan.timelines.iter().all(|t| t.tokens.is_empty()) {
         diags.push(at(
             Diagnostic::error("E0507", "the plan has no tokens"),
@@ -145,6 +169,7 @@ impl<'a> Lowering<'a> {
             go: BTreeMap::new(),
             release: BTreeMap::new(),
             violation: None,
+            broken: Vec::new(),
             lower_bounds: Vec::new(),
             deadlines: Vec::new(),
             event_clock: BTreeMap::new(),
@@ -195,6 +220,7 @@ impl<'a> Lowering<'a> {
         self.drop_implied_bounds();
         self.declare_timelines();
         self.collect_requirements();
+        self.sync_requirements();
         self.allocate_clocks();
         for tl in 0..self.plan.timelines.len() {
             self.plan_edges(tl);

@@ -1,12 +1,11 @@
 //! The Observer of the paper encoding (its Figure 4): `OK` and `ERR`, only nature's
 //! edges, each guarded by a violation: a plan value the state variable does not hold, a
-//! requirement past its deadline, a controller's value past its maximal duration, or a
-//! synchronization of the domain that does not hold.
+//! requirement past its deadline (the plan's relations, nature's token bounds and the
+//! domain's synchronizations instantiated on the plan's tokens, see `syncs`), a
+//! controller's value past its maximal duration, or a synchronization that no choice of
+//! the plan's tokens meets.
 
-use super::super::at;
 use super::Lowering;
-use crate::diagnostic::Diagnostic;
-use crate::ir::{PointConstraint, TokenPoint};
 use crate::source::Origin;
 use crate::ta::*;
 
@@ -40,7 +39,11 @@ impl<'a> Lowering<'a> {
             edges.push(e);
         }
         self.value_deadlines(ok, err, &mut edges);
-        self.sync_checks(ok, err, &mut edges);
+        // the domain's synchronizations are requirements (`syncs`), except those that
+        // no choice of tokens meets
+        for o in &self.broken {
+            edges.push(Edge::new(ok, err, false, o.clone()));
+        }
         obs.edges = edges;
         self.net.automata.push(obs);
         let observer = self.net.automata.len() - 1;
@@ -102,84 +105,4 @@ impl<'a> Lowering<'a> {
             }
         }
     }
-
-    /// Synchronizations whose relations make the trigger lie within targets, checked
-    /// as in Fig. 4: both clocks positive, trigger value on, target value off.
-    fn sync_checks(&mut self, ok: LocId, err: LocId, edges: &mut Vec<Edge>) {
-        let tl_of_sv = |sv: usize| {
-            self.res
-                .timeline_sv
-                .iter()
-                .position(|&s| s == sv)
-                .filter(|&tl| !self.plan.timelines[tl].tokens.is_empty())
-        };
-        for s in &self.domain.syncs {
-            let Some(ttl) = tl_of_sv(s.sv) else { continue };
-            let mut bodies: Vec<Vec<(usize, usize)>> = Vec::new();
-            let mut partial = false;
-            for b in &s.bodies {
-                let mut within = Vec::new();
-                for (i, t) in b.targets.iter().enumerate() {
-                    let contained = contains_trigger(b, i + 1);
-                    match tl_of_sv(t.sv) {
-                        Some(tl) if contained && t.sv != s.sv => within.push((tl, t.value)),
-                        _ => partial = true,
-                    }
-                }
-                bodies.push(within);
-            }
-            if partial || bodies.iter().any(Vec::is_empty) {
-                let d = Diagnostic::warning(
-                    "W0508",
-                    "this synchronization is checked only in part: the Observer encodes containment (DURING, EQUALS) of the trigger in targets on the plan's timelines",
-                );
-                self.diags.push(at(d, &s.origin, "partly encoded"));
-            }
-            if bodies.is_empty() || bodies.iter().any(Vec::is_empty) {
-                continue;
-            }
-            let mut combos: Vec<Vec<(usize, usize)>> = vec![Vec::new()];
-            for b in &bodies {
-                combos = combos
-                    .iter()
-                    .flat_map(|c| b.iter().map(move |t| [c.clone(), vec![*t]].concat()))
-                    .take(64)
-                    .collect();
-            }
-            for combo in combos {
-                let mut e = Edge::new(ok, err, false, s.origin.clone());
-                e.guard.clocks.push(ClockAtom::new(self.tls[ttl].sv_clock, Rel::Gt, 0));
-                e.guard.and_data(Expr::var_cmp(
-                    self.sv_value_var[&s.sv],
-                    BinOp::Eq,
-                    s.value as i64,
-                ));
-                for (tl, value) in combo {
-                    let c = ClockAtom::new(self.tls[tl].sv_clock, Rel::Gt, 0);
-                    if !e.guard.clocks.contains(&c) {
-                        e.guard.clocks.push(c);
-                    }
-                    let (sv, var) =
-                        (self.res.timeline_sv[tl], self.sv_value_var[&self.res.timeline_sv[tl]]);
-                    e.guard.and_data(Expr::var_cmp(var, BinOp::Ne, value as i64));
-                    // a released target is no longer planned: nothing to check against
-                    e.guard.and_data(Expr::var_cmp(var, BinOp::Ne, self.released(sv)));
-                }
-                edges.push(e);
-            }
-        }
-    }
-}
-
-/// Do the relations of `body` put the trigger (token 0) within target `i`?
-fn contains_trigger(body: &crate::ir::SyncBody, i: usize) -> bool {
-    let cs: Vec<&PointConstraint> = body.relations.iter().flat_map(|r| &r.constraints).collect();
-    let before = |a: TokenPoint, b: TokenPoint| {
-        cs.iter().any(|c| {
-            (c.from == a && c.to == b && c.bounds.lb >= 0)
-                || (c.from == b && c.to == a && c.bounds.ub.is_some_and(|u| u <= 0))
-        })
-    };
-    before(TokenPoint::Start(i), TokenPoint::Start(0))
-        && before(TokenPoint::End(0), TokenPoint::End(i))
 }
