@@ -2,6 +2,7 @@
 //! plan), and the plan2tiga encoding against the translator's own `.xta` outputs.
 
 mod builders;
+mod syncs;
 
 use builders::*;
 use tgac::ir::TokenPoint::Zero;
@@ -150,11 +151,11 @@ fn lowering_codes() {
     let bad = Options { uncontrollable: vec!["Nope".into()], ..Options::default() };
     assert!(codes(&stnu_plan("x", 2), &bad).contains(&"E0512".into()));
     let (_, diags) = lower::lower(Some(&rover::rover_domain()), &rover::rover_plan(1, 1), &plain);
-    assert!(diags.iter().any(|x| x.code == "W0508"), "{diags:?}");
+    assert!(diags.iter().all(|x| x.code != "W0508"), "{diags:?}");
     assert!(!tgac::diagnostic::has_errors(&diags));
     for code in [
         "E0501", "E0502", "E0503", "E0504", "E0505", "E0506", "E0507", "W0508", "E0510", "E0511",
-        "E0512", "E0513",
+        "E0512", "E0513", "E0520", "E0521", "E0522", "E0523", "E0524", "W0520",
     ] {
         assert!(tgac::diagnostic::lookup(code).is_some(), "{code} registered");
     }

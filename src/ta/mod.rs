@@ -317,12 +317,14 @@ pub const CODES: &[CodeInfo] = &[
     },
     CodeInfo {
         code: "W0508",
-        title: "synchronization not encoded in the Observer",
-        explanation: "The Observer checks a domain synchronization only through its \
-                      containment relations (DURING-like and EQUALS: the target value holds \
-                      whenever the trigger value holds), as in the paper's Figure 4. Other \
-                      relations of a synchronization (BEFORE, CONTAINS, MEETS, ...) are checked \
-                      only through the plan's own relations, which instantiate them.",
+        title: "synchronization not encoded in the Observer (no longer emitted)",
+        explanation: "No longer emitted: the Observer now checks every synchronization of the \
+                      domain on the plan's tokens (E0520-E0524 and W0520 report what it cannot \
+                      encode or what never holds). It was the warning that a synchronization was \
+                      checked only through its containment relations (DURING-like and EQUALS: \
+                      the target value holds whenever the trigger value holds), as in the \
+                      paper's Figure 4, with other relations (BEFORE, CONTAINS, MEETS, ...), \
+                      upper bounds and parameters left to the plan's own relations.",
     },
     CodeInfo {
         code: "E0510",
@@ -346,6 +348,64 @@ pub const CODES: &[CodeInfo] = &[
                       the component, the timeline or both (`Camera.TakingPicture`, \
                       `Camera.camera.TakingPicture`: that value of that state variable only); \
                       a name given there names no value of the domain's state variables.",
+    },
+    CodeInfo {
+        code: "E0520",
+        title: "synchronization met by several choices of targets, none implied",
+        explanation: "The Observer checks a synchronization on each token that holds its trigger \
+                      value: some body's targets must be tokens of the plan whose relations and \
+                      parameter constraints hold. When the plan's own relations imply one choice \
+                      of targets, nothing more is checked; when exactly one choice is possible, \
+                      its relations become requirements. Here several choices remain possible \
+                      and the plan's relations pick none: the Observer would have to check a \
+                      disjunction, which it does not encode. State the chosen instance as \
+                      relations of the plan, as PLATINUm's plans do (`tp1 DURING [0, +INF] \
+                      [0, +INF] at1`).",
+    },
+    CodeInfo {
+        code: "E0521",
+        title: "synchronization needs a timeline the plan does not have",
+        explanation: "A synchronization's targets are looked for among the plan's tokens. A \
+                      target lies on a state variable that has no timeline (or no token) in \
+                      the plan, and no other body of the synchronization can be met: the plan \
+                      says nothing of that timeline, so the synchronization cannot be checked. \
+                      Add the timeline to the plan.",
+    },
+    CodeInfo {
+        code: "E0522",
+        title: "parameter constraint on a parameter the plan leaves open",
+        explanation: "Parameter constraints are compared when the model is built, from the \
+                      plan's ground parameters. Equalities on parameters the plan leaves open \
+                      (PLATINUm's plans often omit them) are solved for the whole plan, since \
+                      the planner chooses them once, before execution. Any other constraint \
+                      (`!=`, `<`, a linear relation) on an open parameter is not encoded: give \
+                      the parameters in the plan.",
+    },
+    CodeInfo {
+        code: "E0523",
+        title: "too many choices of target tokens",
+        explanation: "A synchronization is checked by examining every choice of the plan's \
+                      tokens for its targets (the product over its token variables); more than \
+                      4096 choices for one trigger token and body are not examined.",
+    },
+    CodeInfo {
+        code: "E0524",
+        title: "open parameters cannot meet every synchronization",
+        explanation: "The plan leaves a token's parameter open, and the synchronizations met on \
+                      the plan's tokens ask it to equal two different constants (through \
+                      equalities such as `?x1 = ?x2` with other tokens' parameters): no choice of \
+                      the parameter meets them all.",
+    },
+    CodeInfo {
+        code: "W0520",
+        title: "a synchronization that no execution meets",
+        explanation: "No choice of the plan's tokens can meet this synchronization on a token \
+                      that holds its trigger value: each candidate's relations contradict the \
+                      plan's bounds and relations, or its parameters differ. Every execution \
+                      breaks the domain, so the Observer gets an unguarded edge to ERR and the \
+                      plan is not controllable. A target may also be a new token after the last \
+                      token of a timeline (the plan's unplanned future), if the domain lets \
+                      its value follow.",
     },
     CodeInfo {
         code: "E0513",

@@ -110,8 +110,9 @@ impl<'a> Lowering<'a> {
         let ntok = plan.tokens().count();
         let n = 1 + ntok;
         let trigger = &plan.tokens().nth(g).expect("token").1.id;
-        let mut left = Vec::new();
+        let mut left: Vec<Candidate> = Vec::new();
         let mut unplanned = None;
+        let mut open: Option<Origin> = None;
         for b in &s.bodies {
             let Some(lists) = self.target_lists(b, g) else {
                 unplanned = unplanned.or(Some(b));
@@ -126,26 +127,20 @@ impl<'a> Lowering<'a> {
                 return;
             }
             for targets in product(&lists) {
-                let needs = match param_check(b, g, &targets, params) {
-                    ParamCheck::Holds(needs) => needs,
-                    ParamCheck::Fails => continue,
-                    ParamCheck::Open(origin) => {
-                        let d = Diagnostic::error(
-                            "E0522",
-                            format!(
-                                "this constraint reads a parameter that the plan leaves open (token `{trigger}` or its targets)"
-                            ),
-                        )
-                        .help("only equalities on open parameters are solved; give the parameters in the plan");
-                        self.diags.push(at(d, &origin, "open parameter"));
-                        return;
-                    }
-                };
                 let Some(diffs) = self.candidate_diffs(b, g, &targets) else { continue };
                 let plain: Vec<Diff> = diffs.iter().map(|(d, _)| *d).collect();
                 if !consistent(n, closure, &plain) {
                     continue;
                 }
+                let needs = match param_check(b, g, &targets, params) {
+                    ParamCheck::Holds(needs) => needs,
+                    ParamCheck::Fails => continue,
+                    ParamCheck::Open(origin) => {
+                        // decided only if another choice is implied (below)
+                        open = open.or(Some(origin));
+                        continue;
+                    }
+                };
                 let c = Candidate { targets, diffs, needs };
                 if plain.iter().all(|&(x, y, w)| closure[x * n + y] <= w) {
                     extend_needs(open_needs, c.needs);
@@ -154,6 +149,18 @@ impl<'a> Lowering<'a> {
                 left.push(c);
             }
         }
+        if let Some(origin) = open {
+            let d = Diagnostic::error(
+                "E0522",
+                format!(
+                    "this constraint reads a parameter that the plan leaves open (token `{trigger}` or its targets)"
+                ),
+            )
+            .help("only equalities on open parameters are solved; give the parameters in the plan");
+            self.diags.push(at(d, &origin, "open parameter"));
+            return;
+        }
+        let mut left = without_stronger(left);
         match left.len() {
             1 => {
                 let c = left.pop().expect("one");
@@ -457,6 +464,29 @@ impl<'a> Lowering<'a> {
             self.diags.push(at(d, &id.origin, "open parameter"));
         }
     }
+}
+
+/// Drops the candidates that imply another one (each of whose constraints is at
+/// least as tight as one of the other's, the other asking nothing of open
+/// parameters): `A or B` is `A` when `B` implies `A`. Candidates with the same
+/// constraints (targets the relations do not read, say) are one.
+fn without_stronger(cands: Vec<Candidate>) -> Vec<Candidate> {
+    let implies = |b: &Candidate, a: &Candidate| {
+        a.needs.same.is_empty()
+            && a.needs.value.is_empty()
+            && a.diffs.iter().all(|((x, y, w), _)| {
+                b.diffs.iter().any(|((bx, by, bw), _)| bx == x && by == y && bw <= w)
+            })
+    };
+    let mut keep: Vec<Candidate> = Vec::new();
+    for c in cands {
+        if keep.iter().any(|k| implies(&c, k)) {
+            continue;
+        }
+        keep.retain(|k| !implies(k, &c));
+        keep.push(c);
+    }
+    keep
 }
 
 /// Every choice of one element per list.

@@ -1,0 +1,255 @@
+//! The Observer's check of the domain's synchronizations, one relation kind at a time
+//! (the 27 relations of DDL.3 with bounds) and for parameter constraints.
+//!
+//! A case is a row of [`RELATIONS`] or [`PARAMETERS`]: the synchronization's body, the
+//! plan relations written next to it, and the expected verdicts. The domain has two
+//! timelines, `R.r` (`Idle`, `Act`, `Rest`) and `T.t` (`Off`, `On`, `Rest`), with
+//! `Idle`, `Act`, `Off`, `On` lasting 1 to 30; the synchronization is
+//! `SYNCHRONIZE R.r { VALUE Act() { cd T.t.On(); BODY } }`. The plan holds
+//! `r0 Idle, r1 Act, r2 Rest` and `t0 Off, t1 On, t2 Rest`, each first token ending in
+//! [1, 30] and each second in [2, 60], the last at the horizon 100. Each row is solved
+//! three times:
+//!
+//! - the four activities are the controller's: it can place them so that the
+//!   relation holds, so the plan is **controllable** (the row's bounds are chosen so);
+//! - the four are nature's (`<u>`), whose durations the domain alone bounds: nature
+//!   can break the relation, so the plan is **not controllable**;
+//! - the same nature's plan over the domain without the synchronization:
+//!   **controllable** (nothing else constrains nature), so the loss above is the
+//!   synchronization's check and nothing else.
+
+use super::{builders, verdict};
+use tgac::solver::game::Verdict;
+
+/// Every DDL.3 relation, with bounds where it takes them.
+const RELATIONS: &[&str] = &[
+    "MEETS cd;",
+    "MET-BY cd;",
+    "BEFORE [0, 10] cd;",
+    "AFTER [0, 10] cd;",
+    "EQUALS cd;",
+    "CONTAINS [0, 10] [0, 10] cd;",
+    "DURING [0, 10] [0, 10] cd;",
+    "STARTS-DURING [0, 10] [0, 10] cd;",
+    "ENDS-DURING [0, 10] [0, 10] cd;",
+    "START-START [0, 10] cd;",
+    "END-END [0, 10] cd;",
+    "STARTS cd;",
+    "STARTED-BY cd;",
+    "FINISHES cd;",
+    "FINISHED-BY cd;",
+    "OVERLAPS [1, 10] cd;",
+    "OVERLAPPED-BY [1, 10] cd;",
+    "STARTS-AT [5, 20];",
+    "ENDS-AT [10, 40];",
+    "AT-START cd;",
+    "AT-END cd;",
+    "BEFORE-START [0, 10] cd;",
+    "AFTER-END [0, 10] cd;",
+    "START-END [1, 10] cd;",
+    "END-START [0, 10] cd;",
+    "CONTAINS-START [0, 10] [1, 10] cd;",
+    "CONTAINS-END [0, 10] [0, 10] cd;",
+];
+
+/// Upper bounds, with the controller's activities pinned by plan relations so that
+/// the lower bounds hold: `(body, plan relations, verdict)`. The first of each pair
+/// puts the points 15 or more apart (beyond the bound 10: never met, W0520), the
+/// second within it.
+const UPPER: &[(&str, &str, Verdict)] = &[
+    ("BEFORE [0, 10] cd;", "r1 ENDS-AT [10, 10]; t0 ENDS-AT [25, 25];", Verdict::NotControllable),
+    ("BEFORE [0, 10] cd;", "r1 ENDS-AT [10, 10]; t0 ENDS-AT [15, 15];", Verdict::Controllable),
+    ("AFTER [0, 10] cd;", "t1 ENDS-AT [10, 10]; r0 ENDS-AT [25, 25];", Verdict::NotControllable),
+    ("AFTER [0, 10] cd;", "t1 ENDS-AT [10, 10]; r0 ENDS-AT [15, 15];", Verdict::Controllable),
+    (
+        "DURING [0, 10] [0, 10] cd;",
+        "t0 ENDS-AT [2, 2]; r0 ENDS-AT [20, 20];",
+        Verdict::NotControllable,
+    ),
+    (
+        "DURING [0, 10] [0, 10] cd;",
+        "t0 ENDS-AT [2, 2]; r0 ENDS-AT [10, 10];",
+        Verdict::Controllable,
+    ),
+    (
+        "CONTAINS [0, 10] [0, 10] cd;",
+        "r0 ENDS-AT [2, 2]; t0 ENDS-AT [20, 20];",
+        Verdict::NotControllable,
+    ),
+    (
+        "CONTAINS [0, 10] [0, 10] cd;",
+        "r0 ENDS-AT [2, 2]; t0 ENDS-AT [10, 10];",
+        Verdict::Controllable,
+    ),
+    (
+        "START-START [0, 10] cd;",
+        "r0 ENDS-AT [2, 2]; t0 ENDS-AT [20, 20];",
+        Verdict::NotControllable,
+    ),
+    ("START-START [0, 10] cd;", "r0 ENDS-AT [2, 2]; t0 ENDS-AT [10, 10];", Verdict::Controllable),
+    ("END-END [0, 10] cd;", "r1 ENDS-AT [10, 10]; t1 ENDS-AT [30, 30];", Verdict::NotControllable),
+    ("END-END [0, 10] cd;", "r1 ENDS-AT [10, 10]; t1 ENDS-AT [15, 15];", Verdict::Controllable),
+];
+
+/// The domain; `ur` (`ut`) is `<u>` when nature ends `Idle` and `Act` (`Off` and `On`).
+fn domain(body: &str, params: bool, ur: &str, ut: &str) -> String {
+    let p = if params { "PAR_TYPE NumericParameterType num = [0, 10];" } else { "" };
+    let (act, on) = if params { ("Act(num)", "On(num)") } else { ("Act()", "On()") };
+    let (vact, von) = if params { ("Act(?a)", "On(?b)") } else { ("Act()", "On()") };
+    let sync = if body.is_empty() {
+        String::new()
+    } else {
+        format!("SYNCHRONIZE R.r {{ VALUE {vact} {{ cd T.t.{von}; {body} }} }}")
+    };
+    format!(
+        "DOMAIN Rel {{
+    TEMPORAL_MODULE temporal_module = [0, 100], 100;
+    {p}
+    COMP_TYPE SingletonStateVariable RType (Idle(), {act}, Rest()) {{
+        VALUE {ur} Idle() [1, 30] MEETS {{ {vact}; }}
+        VALUE {ur} {vact} [1, 30] MEETS {{ Rest(); }}
+        VALUE Rest() [0, +INF] MEETS {{ Idle(); }}
+    }}
+    COMP_TYPE SingletonStateVariable TType (Off(), {on}, Rest()) {{
+        VALUE {ut} Off() [1, 30] MEETS {{ {von}; }}
+        VALUE {ut} {von} [1, 30] MEETS {{ Off(); Rest(); }}
+        VALUE Rest() [0, +INF] MEETS {{ Off(); }}
+    }}
+    COMPONENT R {{FLEXIBLE r(functional)}} : RType;
+    COMPONENT T {{FLEXIBLE t(functional)}} : TType;
+    {sync}
+}}
+"
+    )
+}
+
+/// The plan: `u` is `<u>` for nature's activities or empty; `t` the tokens of `T.t`.
+fn plan(u: &str, act: &str, t: &str, relations: &str) -> String {
+    format!(
+        "PLAN p (DOMAIN Rel) {{
+    HORIZON 100;
+    TIMELINE R.r {{
+        TOKEN r0 {u} Idle() END [1, 30] DURATION [1, 30];
+        TOKEN r1 {u} {act} END [2, 60] DURATION [1, 30];
+        TOKEN r2 Rest() END [100, 100] DURATION [0, +INF];
+    }}
+    TIMELINE T.t {{
+        {t}
+    }}
+    {relations}
+}}
+"
+    )
+}
+
+fn two_tokens(u: &str) -> String {
+    format!(
+        "TOKEN t0 {u} Off() END [1, 30] DURATION [1, 30];
+        TOKEN t1 {u} On() END [2, 60] DURATION [1, 30];
+        TOKEN t2 Rest() END [100, 100] DURATION [0, +INF];"
+    )
+}
+
+/// Lowers and solves; `Err` with the diagnostics' codes when the lowering fails.
+fn solve(domain: &str, plan: &str, case: usize) -> Result<Verdict, Vec<String>> {
+    let dir = std::env::temp_dir().join(format!("tgac-syncs-{}-{case}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (d, p) = (dir.join("rel.ddl"), dir.join("p.plan"));
+    std::fs::write(&d, domain).unwrap();
+    std::fs::write(&p, plan).unwrap();
+    let loaded = builders::load(&d, &p);
+    let _ = std::fs::remove_dir_all(&dir);
+    let (d, p) = loaded.map_err(|ds| ds.into_iter().map(|x| x.code).collect::<Vec<_>>())?;
+    let (net, diags) = tgac::ta::lower::lower(Some(&d), &p, &Default::default());
+    assert!(diags.iter().all(|x| x.code != "W0508"));
+    match net {
+        Some(net) if !tgac::diagnostic::has_errors(&diags) => Ok(verdict(&net)),
+        _ => Err(diags.into_iter().map(|x| x.code).collect()),
+    }
+}
+
+#[test]
+fn every_relation_kind_is_checked() {
+    use Verdict::*;
+    let mut failures = Vec::new();
+    for (i, &body) in RELATIONS.iter().enumerate() {
+        let runs = [
+            (domain(body, false, "", ""), plan("", "Act()", &two_tokens(""), ""), Controllable),
+            (
+                domain(body, false, "<u>", "<u>"),
+                plan("<u>", "Act()", &two_tokens("<u>"), ""),
+                NotControllable,
+            ),
+            (
+                domain("", false, "<u>", "<u>"),
+                plan("<u>", "Act()", &two_tokens("<u>"), ""),
+                Controllable,
+            ),
+        ];
+        for (j, (d, p, want)) in runs.into_iter().enumerate() {
+            let got = solve(&d, &p, 10 * i + j);
+            if got != Ok(want) {
+                failures.push(format!("{body} run {j}: {got:?}, expected {want:?}"));
+            }
+        }
+    }
+    for (i, &(body, relations, want)) in UPPER.iter().enumerate() {
+        let got = solve(
+            &domain(body, false, "", ""),
+            &plan("", "Act()", &two_tokens(""), relations),
+            500 + i,
+        );
+        if got != Ok(want) {
+            failures.push(format!("{body} with {relations}: {got:?}, expected {want:?}"));
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+/// `(constraint, On's parameters of t1 and t3, Act's parameter, expected verdict when
+/// the controller places r1, expected when nature does)`. `T.t` holds two `On` tokens,
+/// `t1` over [1, 20] and `t3` over [25, 55]; the body asks `DURING cd` and the
+/// constraint. The controller can always place r1 inside the token the
+/// constraint selects; nature cannot be trusted to. Where the constraint selects no
+/// token the synchronization is never met (W0520); where it selects both the plan must
+/// pick one (E0520).
+type ParamRow = (&'static str, [i64; 2], i64, Result<Verdict, &'static str>);
+
+const PARAMETERS: &[(ParamRow, Result<Verdict, &str>)] = &[
+    (("?a = ?b;", [1, 2], 2, Ok(Verdict::Controllable)), Ok(Verdict::NotControllable)),
+    (("?a = ?b;", [1, 2], 3, Ok(Verdict::NotControllable)), Ok(Verdict::NotControllable)),
+    (("?a != ?b;", [2, 3], 2, Ok(Verdict::Controllable)), Ok(Verdict::NotControllable)),
+    (("?a < ?b;", [1, 5], 3, Ok(Verdict::Controllable)), Ok(Verdict::NotControllable)),
+    (("?a + 2 <= ?b;", [4, 5], 3, Ok(Verdict::Controllable)), Ok(Verdict::NotControllable)),
+    (("?b = 1;", [1, 2], 7, Ok(Verdict::Controllable)), Ok(Verdict::NotControllable)),
+    (("?a >= 0;", [1, 2], 3, Err("E0520")), Err("E0520")),
+];
+
+#[test]
+fn parameter_constraints_select_the_targets() {
+    let mut failures = Vec::new();
+    for (i, &((constraint, [p1, p3], a, ctl), nat)) in PARAMETERS.iter().enumerate() {
+        let body = format!("DURING [0, +INF] [0, +INF] cd; {constraint}");
+        for (j, (u, want)) in [("", ctl), ("<u>", nat)].into_iter().enumerate() {
+            let t = format!(
+                "TOKEN t0 Off() END [1, 1] DURATION [1, 1];
+        TOKEN t1 On({p1}) END [20, 20] DURATION [19, 19];
+        TOKEN t2 Off() END [25, 25] DURATION [5, 5];
+        TOKEN t3 On({p3}) END [55, 55] DURATION [30, 30];
+        TOKEN t4 Rest() END [100, 100] DURATION [0, +INF];"
+            );
+            let p = plan(u, &format!("Act({a})"), &t, "");
+            let got = solve(&domain(&body, true, u, ""), &p, 1000 + 10 * i + j);
+            let ok = match (&got, want) {
+                (Ok(v), Ok(w)) => *v == w,
+                (Err(codes), Err(code)) => codes.iter().any(|c| c == code),
+                _ => false,
+            };
+            if !ok {
+                failures
+                    .push(format!("{constraint} {p1}/{p3} a={a} {u}: {got:?}, expected {want:?}"));
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
