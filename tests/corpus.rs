@@ -97,6 +97,11 @@ fn plan_cases(corpus: &Path) -> Vec<Case> {
             let args: &[&str] = &["--encoding", "plan2tiga"];
             let check = Check::Solves { args, verdict: "controllable" };
             cases.push(Case { name: format!("{name} solve"), files: vec![p.clone()], check });
+            // The paper encoding of the plan alone (the default): nature's tokens last
+            // what their durations allow, the rest of what the plan says of them is
+            // checked.
+            let check = Check::Solves { args: &[], verdict: alone_verdict(&name) };
+            cases.push(Case { name: format!("{name} solve alone"), files: vec![p.clone()], check });
         }
         cases.push(Case { name, files: vec![p], check: Check::Cli(expect) });
     }
@@ -115,6 +120,30 @@ fn plan_cases(corpus: &Path) -> Vec<Case> {
         cases.push(Case { name, files, check: Check::Cli(expect) });
     }
     cases
+}
+
+/// The verdict of an example plan alone under the paper encoding, checked by hand:
+/// - `nonDC`, `bug`: `pm 2` (comm) must start within the window `gv 2`
+///   (`start_before_start`), but `pm 1` (nature's earth, 10 to 20) may end at 10 and
+///   the observed `gv 1` (not_visible, 10 to 40) at 40: the window opens after comm
+///   has started. Not controllable (under plan2tiga the requirement is a guard of
+///   nature's own edge, so nature is made to keep it);
+/// - `observation`: `prima 1 meets seconda 2` relates two observed tokens whose
+///   ends nature picks apart in [50, 80]; the file's comment says the environment
+///   can break it. Not controllable;
+/// - `plan-paper`, `plan-paper-con-abbrev`: the controller ends `pm 7` (earth) in
+///   [240, 250] when the window `gv 4` has ended (by 250), so the contingent comm
+///   (30 to 50) ends by 300 inside `gv 5` (ending in [300, 320]), and `pm 5`'s end
+///   at 200 keeps `pm 5 before [0, 50] pm 8`. Controllable;
+/// - `sample-plan`, `non-alloc`: the same schedule, the unallocated intervals the
+///   controller's. Controllable;
+/// - `simple-non-alloc`, `token2process`: the controller's tokens only, each relation
+///   met by some choice (`pm 1` at 10, the interval to 70..80). Controllable.
+fn alone_verdict(name: &str) -> &'static str {
+    match name {
+        "nonDC.plan" | "bug.plan" | "observation.plan" => "not controllable",
+        _ => "controllable",
+    }
 }
 
 /// The consistent GOAC plan solved as planned (only the visibility window is
