@@ -885,9 +885,10 @@ mod robustness {
 
 // ---------------------------------------------------------- a plan without its domain
 
-/// `tgac build PLAN` and `tgac solve PLAN` with the plan2tiga encoding lower a
-/// PLATINUm plan alone, as the plan2tiga translator does; the paper's encoding needs
-/// the domain (E0006).
+/// `tgac build PLAN` and `tgac solve PLAN` lower a PLATINUm plan alone: with the
+/// plan2tiga encoding as the plan2tiga translator does, and with the paper's (the
+/// default) over the domain the plan implies. A domain that is given must serve the
+/// plan (E0006: two domains for a PLATINUm plan, which names none).
 #[test]
 fn a_plan_alone_builds_and_solves_with_plan2tiga() {
     let dir = std::env::temp_dir().join(format!("tgac-alone-{}", std::process::id()));
@@ -901,12 +902,20 @@ fn a_plan_alone_builds_and_solves_with_plan2tiga() {
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(v["verdict"], "controllable", "{v}");
-    // The paper's encoding needs the domain (E0006); a domain alone is no plan (E0005).
-    let domain = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/rover/rover.ddl");
-    let domain = domain.display().to_string();
-    let refused: [(&[&str], &str); 3] = [
-        (&["build", &p, "-o", &d], "E0006"),
-        (&["solve", &p], "E0006"),
+    // The paper's encoding of the plan alone. By hand: comm (nature's, 20 to 40) must
+    // end in [70, 90] and start in the window `gv 2`, which opens when nature ends
+    // `gv 1` (30 to 50); the controller ends the unallocated interval at 50, after the
+    // window opened, and comm ends in [70, 90]: controllable.
+    let out = tgac(&["build", &p, "--emit", "xml", "-o", &d]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = tgac(&["solve", &p, "--format", "json"]);
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["verdict"], "controllable", "{v}");
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let domain = root.join("examples/rover/rover.ddl").display().to_string();
+    let other = root.join("examples/stnu/stnu.ddl").display().to_string();
+    let refused: [(&[&str], &str); 2] = [
+        (&["dump", "--stage", "ta", &domain, &other, &p], "E0006"),
         (&["solve", &domain], "E0005"),
     ];
     for (args, code) in refused {

@@ -579,10 +579,11 @@ fn param_check(
     for c in &b.constraints {
         match simple_equality(c) {
             Some((x, y)) => match (vars.get(x), y) {
-                (Some(tx), Side::Var(y)) => match vars.get(y) {
-                    Some(ty) => equal.push((tx[0].clone(), ty[0].clone())),
-                    None => {}
-                },
+                (Some(tx), Side::Var(y)) => {
+                    if let Some(ty) = vars.get(y) {
+                        equal.push((tx[0].clone(), ty[0].clone()));
+                    }
+                }
                 (Some(tx), Side::Const(v)) => equal.push((tx[0].clone(), Term::Const(v))),
                 (None, _) => {}
             },
