@@ -23,6 +23,12 @@ pub struct Args {
     /// Which query of the network to solve (1 = the first).
     #[arg(long, default_value_t = 1)]
     pub query: usize,
+    /// UPPAAL models: solve every query, in order.
+    #[arg(long)]
+    pub all_queries: bool,
+    /// UPPAAL XTA models: the query file (default: `MODEL.q` beside the model).
+    #[arg(long, value_name = "FILE")]
+    pub queries: Option<PathBuf>,
     /// Output of the verdict and statistics.
     #[arg(long, value_enum, default_value_t = Format::Human)]
     pub format: Format,
@@ -59,13 +65,18 @@ pub enum AlgorithmArg {
     OnTheFly,
     /// One exact evaluation per discrete state, successors first (acyclic graphs only)
     Backward,
+    /// The exact STNU path (Morris 2014 and a dispatcher); fails with the reason when
+    /// the plan is not an STNU
+    Stnu,
+    /// Zones even when the plan is an STNU (`auto` among the zone algorithms)
+    Zones,
 }
 
 impl AlgorithmArg {
     fn algorithm(self) -> solver::game::Algorithm {
         use solver::game::Algorithm;
         match self {
-            AlgorithmArg::Auto => Algorithm::Auto,
+            AlgorithmArg::Auto | AlgorithmArg::Zones | AlgorithmArg::Stnu => Algorithm::Auto,
             AlgorithmArg::OnTheFly => Algorithm::OnTheFly,
             AlgorithmArg::Backward => Algorithm::Backward,
         }
@@ -88,7 +99,21 @@ macro_rules! out {
 
 /// Runs the command; `Some(code)` overrides the session's exit code.
 pub fn run(args: Args, session: &mut Session) -> Option<ExitCode> {
-    let net = load_network(&args.files, &args.lowering.options(), session)?;
+    if super::uppaal::is_uppaal(&args.files) {
+        return run_uppaal(args, session);
+    }
+    if !(1..=2).contains(&args.files.len()) {
+        session.report([unsupported()]);
+        return None;
+    }
+    let loaded = super::load::load(&args.files, session);
+    if session.has_errors() {
+        return None;
+    }
+    if let Some(done) = super::solve_stnu::run(&args, &loaded, session) {
+        return done;
+    }
+    let net = network_of(&loaded, args.files.len(), &args.lowering.options(), session)?;
     let query = match pick_query(&net, args.query) {
         Ok(q) => q.clone(),
         Err(d) => {
@@ -127,6 +152,27 @@ pub fn run(args: Args, session: &mut Session) -> Option<ExitCode> {
     report(&args, &decision, session)
 }
 
+/// An UPPAAL model: verifytga's answers (see [`super::uppaal`]).
+fn run_uppaal(args: Args, session: &mut Session) -> Option<ExitCode> {
+    let mut progress = Progress::new();
+    let mut hook = |s: &Stats| progress.show(s);
+    let tty = std::io::stderr().is_terminal();
+    let mut opts = Options {
+        max_states: args.max_states,
+        timeout: args.timeout.map(Duration::from_secs_f64),
+        max_memory: Some(args.max_memory.map_or_else(default_memory, |m| m << 20)),
+        algorithm: args.algorithm.algorithm(),
+        progress: if tty && session.error_format == ErrorFormat::Human {
+            Some(&mut hook)
+        } else {
+            None
+        },
+    };
+    let code = super::uppaal::run(args, session, &mut opts);
+    progress.clear();
+    code
+}
+
 fn report(args: &Args, decision: &Decision, session: &mut Session) -> Option<ExitCode> {
     let peak = solver::game::memory_kib("VmHWM:");
     match decision {
@@ -149,7 +195,8 @@ fn report(args: &Args, decision: &Decision, session: &mut Session) -> Option<Exi
                 let bytes = if path.extension().is_some_and(|e| e == "json") {
                     serde_json::to_string_pretty(&ev.json).unwrap_or_default() + "\n"
                 } else {
-                    ev.text.clone()
+                    let sat = *verdict == Verdict::Controllable;
+                    crate::uppaal::verdict_lines(args.query, args.query, sat) + &ev.text
                 };
                 if let Err(d) = super::io::write_atomic(path, bytes.as_bytes(), &args.files) {
                     session.report([d]);
@@ -219,8 +266,22 @@ pub fn load_network(
     if session.has_errors() {
         return None;
     }
-    match (loaded.networks.as_slice(), files.len()) {
-        ([], _) => super::build::lower_loaded(session, &loaded, lowering).map(|(net, _)| net),
+    network_of(&loaded, files.len(), lowering, session)
+}
+
+/// The network of loaded inputs (see [`load_network`]).
+fn network_of(
+    loaded: &super::load::Loaded,
+    files: usize,
+    lowering: &crate::ta::lower::Options,
+    session: &mut Session,
+) -> Option<Network> {
+    if !loaded.stnus.is_empty() {
+        session.report([unsupported()]);
+        return None;
+    }
+    match (loaded.networks.as_slice(), files) {
+        ([], _) => super::build::lower_loaded(session, loaded, lowering).map(|(net, _)| net),
         ([net], 1) => crate::export::json::read_json(&session.sources.get(*net).text)
             .map_err(|d| session.report([d]))
             .ok(),
@@ -231,10 +292,10 @@ pub fn load_network(
     }
 }
 
-fn unsupported() -> Diagnostic {
+pub(super) fn unsupported() -> Diagnostic {
     Diagnostic::error(
         "E0609",
-        "`tgac solve` takes a network `NET.json`, a domain and a plan, or a plan alone",
+        "`tgac solve` takes a network `NET.json`, an STNU `NET.stnu` (GraphML), a domain and a plan, or a plan alone",
     )
 }
 

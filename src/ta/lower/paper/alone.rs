@@ -9,7 +9,7 @@
 //! "domain" (its plan bounds are enforced anyway). Everything else the plan says of
 //! nature's tokens (their end bounds, the relations) is a requirement that the
 //! Observer checks: nature may break it, and then the controller loses. An
-//! `unallocated` token holds a value `unallocated` of its own and is the controller's.
+//! `unallocated` token holds no value, as over a domain (the StateVar's `released`).
 
 use super::super::{Options, Resolution, names_value_of};
 use crate::diagnostic::Diagnostic;
@@ -39,11 +39,15 @@ pub fn domain_of_plan(plan: &Plan, opts: &Options) -> (Domain, Resolution, Vec<D
     let mut state_vars = Vec::new();
     for (i, tl) in plan.timelines.iter().enumerate() {
         let mut values: Vec<Value> = Vec::new();
-        for (k, t) in tl.tokens.iter().enumerate() {
-            let named = if t.unallocated || t.value.is_empty() { "unallocated" } else { &t.value };
-            let mut name = named.to_string();
+        for t in &tl.tokens {
+            if t.unallocated || t.value.is_empty() {
+                res.token_value.push(None);
+                res.token_controllable.push(!tl.external && t.controllable != Some(false));
+                continue;
+            }
+            let mut name = t.value.clone();
             if values.iter().any(|v| v.name == name) {
-                name = format!("{named}_{}", t.id);
+                name = format!("{}_{}", t.value, t.id);
             }
             while values.iter().any(|v| v.name == name) {
                 name.push('_');
@@ -51,16 +55,20 @@ pub fn domain_of_plan(plan: &Plan, opts: &Options) -> (Domain, Resolution, Vec<D
             let natures = tl.external
                 || t.controllable == Some(false)
                 || opts.uncontrollable.iter().any(|u| names_value_of(u, &[&tl.name], &t.value));
-            let natures = natures && !t.unallocated;
+            // the previous allocated token's value is followed by this one's
+            let id = values.len();
+            if let Some(prev) = values.last_mut() {
+                prev.successors.push(id);
+            }
             values.push(Value {
                 name,
                 params: Vec::new(),
                 duration: if natures { t.duration } else { Interval::ANY_NONNEG },
                 controllable: !natures,
-                successors: if k + 1 < tl.tokens.len() { vec![k + 1] } else { Vec::new() },
+                successors: Vec::new(),
                 origin: t.origin.clone(),
             });
-            res.token_value.push(Some(k));
+            res.token_value.push(Some(id));
             res.token_controllable.push(!natures);
         }
         res.timeline_sv.push(i);
