@@ -98,7 +98,12 @@ const REFUSALS: &[(&str, &str, &str, &str)] = &[
     ("process P() { state a; init a; }\nsystem P;", "Pr[<=10](<> P.a)", "E0804", "Pr"),
     ("import \"libm.so\" { int f(); };", "", "E0805", "import"),
     ("struct { int a; } s;", "", "E0806", "struct"),
-    ("urgent chan u;", "", "E0806", "urgent chan"),
+    (
+        "clock x; urgent chan u;\nprocess P() { state a, b; init a; trans a -> b { guard x > 1; sync u!; }; }\nsystem P;",
+        "",
+        "E0812",
+        "x > 1",
+    ),
     (
         "int n; process P() { state a, b; init a; trans a -> b { assign n = n | 1; }; }\nsystem P;",
         "",
@@ -179,6 +184,23 @@ fn constructs_outside_the_subset_are_refused_where_they_are() {
         let covered = sm.get(span.file).slice(span);
         assert!(covered.contains(at), "{code}: points at `{covered}`, not at `{at}` in `{model}`");
     }
+}
+
+#[test]
+fn an_index_that_may_leave_its_array_is_warned_about() {
+    let model = "int[0,5] i; int[0,3] ok; int a[3];\nprocess P() { state s, t; init s; trans s -> t { assign a[ok % 3] = 1, a[i] = 2; }; }\nsystem P;";
+    let mut sm = SourceMap::new();
+    let f = sm.add("m.xta", model);
+    let m = uppaal::read_xta(f, "m", model, None).unwrap();
+    let codes: Vec<&str> = m.warnings.iter().map(|w| w.code.as_str()).collect();
+    assert_eq!(codes, ["W0801", "W0801"], "{:#?}", m.warnings);
+    let at: Vec<&str> =
+        m.warnings.iter().map(|w| sm.get(f).slice(w.primary_span().unwrap())).collect();
+    assert_eq!(at, ["a[ok % 3]", "a[i]"]);
+    assert!(tgac::diagnostic::lookup("W0801").is_some());
+    let idx = "int[0,2] i; int a[3];\nprocess P() { state s, t; init s; trans s -> t { assign a[i] = 2; }; }\nsystem P;";
+    let f = sm.add("n.xta", idx);
+    assert!(uppaal::read_xta(f, "n", idx, None).unwrap().warnings.is_empty());
 }
 
 #[test]

@@ -161,7 +161,9 @@ pub fn declarations(net: &Network) -> String {
         }
     }
     for c in &net.channels {
-        out.push_str(&format!("{}chan {};\n", if c.broadcast { "broadcast " } else { "" }, c.name));
+        let urgent = if c.urgent { "urgent " } else { "" };
+        let broadcast = if c.broadcast { "broadcast " } else { "" };
+        out.push_str(&format!("{urgent}{broadcast}chan {};\n", c.name));
     }
     out
 }

@@ -101,10 +101,12 @@ hold, so the network has no initial state and no game can be played.",
     },
     CodeInfo {
         code: "E0604",
-        title: "clock guard on a broadcast receiver",
-        explanation: "An edge receiving on a broadcast channel has a clock guard. As in UPPAAL, \
-receivers of broadcast channels may only have data guards (whether a receiver takes part must \
-not depend on clocks). Move the clock condition to the sender or use a binary channel.",
+        title: "clock guard on a broadcast receiver or an urgent channel",
+        explanation: "An edge receiving on a broadcast channel, or synchronising on an urgent \
+channel, has a clock guard. As in UPPAAL, receivers of broadcast channels may only have data \
+guards (whether a receiver takes part must not depend on clocks), and so may edges of urgent \
+channels (whether time may pass must not depend on clocks). Move the clock condition elsewhere \
+or use a plain binary channel.",
     },
     CodeInfo {
         code: "E0605",

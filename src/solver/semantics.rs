@@ -92,9 +92,33 @@ impl<'n> System<'n> {
         Ok(z)
     }
 
-    /// True when time may pass in `d` (no urgent or committed location).
+    /// True when time may pass in `d` (no urgent or committed location, no enabled
+    /// synchronisation on an urgent channel).
     pub fn can_delay(&self, d: &Discrete) -> bool {
         self.net.automata.iter().zip(&d.locs).all(|(a, &l)| a.locations[l].kind == LocKind::Normal)
+            && !self.urgent_sync(d).0
+    }
+
+    /// Whether a synchronisation on an urgent channel is enabled in `d`, and whether
+    /// one of those is nature's. Urgent channels carry no clock guards (checked by
+    /// [`validate`]), so this is a property of the discrete state.
+    fn urgent_sync(&self, d: &Discrete) -> (bool, bool) {
+        if !self.net.channels.iter().any(|c| c.urgent) {
+            return (false, false);
+        }
+        let urgent = |m: &Move| {
+            m.parts.iter().any(|&(a, e)| {
+                let edge = &self.net.automata[a].edges[e];
+                edge.sync.is_some_and(|s| self.net.channels[s.channel].urgent)
+            })
+        };
+        let moves = self.moves(d).unwrap_or_default();
+        let mut found = (false, false);
+        for m in moves.iter().filter(|m| urgent(m)) {
+            found.0 = true;
+            found.1 |= !m.controllable;
+        }
+        found
     }
 
     fn committed(&self, d: &Discrete, aut: AutId) -> bool {
@@ -146,6 +170,10 @@ impl<'n> System<'n> {
     /// [`System::nature_owned`]): there nature is forced to move.
     pub fn time_boundary(&self, d: &Discrete, z: &Dbm, nature_only: bool) -> Federation {
         let mut out = Federation::empty(self.dim);
+        let (urgent, natures) = self.urgent_sync(d);
+        if urgent && (natures || !nature_only) {
+            return Federation::from_dbm(z.clone());
+        }
         for (aut, (a, &l)) in self.net.automata.iter().zip(&d.locs).enumerate() {
             if nature_only && !self.nature_owned(aut, l) {
                 continue;
@@ -653,6 +681,16 @@ fn validate(net: &Network) -> Result<(), Diagnostic> {
             if let Some(s) = e.sync {
                 if s.channel >= net.channels.len() {
                     return Err(bad(format!("edge of {} uses an unknown channel", a.name)));
+                }
+                if net.channels[s.channel].urgent && !e.guard.clocks.is_empty() {
+                    return Err(Diagnostic::error(
+                        "E0604",
+                        format!(
+                            "edge {}.{} synchronises on urgent channel {} with a clock guard",
+                            a.name, a.locations[e.source].name, net.channels[s.channel].name
+                        ),
+                    )
+                    .help("as in UPPAAL, edges on urgent channels may only have data guards"));
                 }
                 if s.dir == SyncDir::Receive
                     && net.channels[s.channel].broadcast

@@ -39,6 +39,7 @@ impl NetBuilder {
         self.net.channels.push(Channel {
             name: name.into(),
             broadcast,
+            urgent: false,
             origin: Origin::generated(name),
         });
         self.net.channels.len() - 1

@@ -73,6 +73,10 @@ pub struct Var {
 pub struct Channel {
     pub name: String,
     pub broadcast: bool,
+    /// `urgent chan`: time may not pass while a synchronisation on it is enabled
+    /// (its edges have no clock guards).
+    #[serde(skip_serializing_if = "std::ops::Not::not", default)]
+    pub urgent: bool,
     pub origin: Origin,
 }
 
@@ -380,7 +384,7 @@ impl Network {
         broadcast: bool,
         origin: Origin,
     ) -> ChanId {
-        self.channels.push(Channel { name: name.into(), broadcast, origin });
+        self.channels.push(Channel { name: name.into(), broadcast, urgent: false, origin });
         self.channels.len() - 1
     }
 

@@ -86,7 +86,7 @@ pub struct LoadedQuery {
 pub struct Elab {
     file: FileId,
     pub net: Network,
-    warnings: Vec<Diagnostic>,
+    warnings: std::cell::RefCell<Vec<Diagnostic>>,
     /// `Process.name` of every process-local variable, clock and constant (for queries).
     qualified: HashMap<String, Place>,
 }
@@ -100,7 +100,7 @@ pub fn elaborate(file: FileId, name: &str, m: &Model) -> R<Elaborated> {
     let mut el = Elab {
         file,
         net: Network { name: name.to_string(), ..Network::default() },
-        warnings: Vec::new(),
+        warnings: Default::default(),
         qualified: HashMap::new(),
     };
     let mut globals = Scope { map: HashMap::new(), parent: None };
@@ -124,7 +124,7 @@ pub fn elaborate(file: FileId, name: &str, m: &Model) -> R<Elaborated> {
         el.net.queries.push(lq.query.clone());
         queries.push(lq);
     }
-    Ok(Elaborated { net: el.net, queries, warnings: el.warnings })
+    Ok(Elaborated { net: el.net, queries, warnings: el.warnings.into_inner() })
 }
 
 /// A process to create: its name, template and arguments (values or places).
@@ -273,17 +273,11 @@ impl Elab {
                 }))
             }
             ast::Base::Chan { urgent, broadcast } => {
-                if *urgent {
-                    return Err(super::parse::refuse(
-                        self.file,
-                        ty.span,
-                        "E0806",
-                        "an urgent channel",
-                    ));
-                }
                 let b = *broadcast;
                 Ok(self.tree(&sizes, &full, &mut |el, n| {
-                    Place::Chan(el.net.add_channel(n, b, origin.clone()))
+                    let c = el.net.add_channel(n, b, origin.clone());
+                    el.net.channels[c].urgent = *urgent;
+                    Place::Chan(c)
                 }))
             }
             ast::Base::Void => {
@@ -654,6 +648,17 @@ impl Elab {
                     }
                     edge.guard.data = Some(d);
                 }
+                if s.is_some_and(|(c, _)| self.net.channels[c].urgent)
+                    && !edge.guard.clocks.is_empty()
+                {
+                    let sp = tr.guard.as_ref().map_or(tr.span, |g| g.span());
+                    return Err(self.err(
+                        "E0812",
+                        sp,
+                        "an edge on an urgent channel cannot have a clock guard (as in UPPAAL)",
+                        "clock guard",
+                    ));
+                }
                 edge.sync = s.map(|(channel, send)| ta::SyncLabel {
                     channel,
                     dir: if send { ta::SyncDir::Send } else { ta::SyncDir::Receive },
@@ -969,16 +974,27 @@ impl<'a> Exec<'a> {
 
     /// Warns (W0801) when an index variable's range is wider than the array.
     fn check_dyn_index(&self, idx: &Expr, len: usize, sp: Sp) {
+        let mut range = (i64::MIN, i64::MAX);
         if let Expr::Var(v) = idx {
-            let (lo, hi) = match self.el.net.vars[*v].kind {
+            range = match self.el.net.vars[*v].kind {
                 VarKind::Int { min, max } => (min, max),
                 VarKind::Bool => (0, 1),
             };
-            if lo >= 0 && hi < len as i64 {
-                return;
-            }
         }
-        let _ = (len, sp);
+        if range.0 >= 0 && range.1 < len as i64 {
+            return;
+        }
+        let d = Diagnostic::warning(
+            "W0801",
+            format!("this index may leave the array (size {len}) in some state"),
+        )
+        .at(self.el.span(sp), "index not known to be in bounds")
+        .note(format!(
+            "out of range, a read gives element {} and a write changes nothing (UPPAAL stops with an error)",
+            len - 1
+        ))
+        .help("give the index a type within the array's bounds (e.g. `int[0,N-1]` or a typedef)");
+        self.el.warnings.borrow_mut().push(d);
     }
 
     fn read(&self, p: &Place, sp: Sp) -> R<Expr> {

@@ -104,8 +104,8 @@ functions at load time and needs their bodies.",
     CodeInfo {
         code: "E0806",
         title: "construct outside the subset",
-        explanation: "The construct named in the message (struct, scalar, meta, string, urgent \
-channel, process priority, partial instantiation, bitwise operator, break/continue, deadlock, \
+        explanation: "The construct named in the message (struct, scalar, meta, string, process \
+priority, partial instantiation, bitwise operator, break/continue, deadlock, \
 sup/inf/leads-to query, a local clock, ...) is not part of the UPPAAL subset tgac reads (see \
 docs/uppaal.md). It is refused rather than misread.",
     },
@@ -196,6 +196,15 @@ the edge into two with complementary guards.",
         explanation: "Updates are run at load time into one expression per variable over the \
 state before the edge, then ordered so that each reads the values before the edge. When two \
 updates each read what the other writes (an exchange), no order works; use a variable of its own.",
+    },
+    CodeInfo {
+        code: "W0801",
+        title: "an array index may be out of bounds",
+        explanation: "An index that depends on the state (a variable, an expression) is not known \
+to stay within its array: its type's range is wider than the array. tgac reads an element picked \
+by such an index as a chain `i == 0 ? a[0] : i == 1 ? a[1] : ... : a[N-1]`, so out of range a read \
+gives the last element and a write changes nothing, where UPPAAL stops with a run-time error. \
+Give the index a type within the array's bounds.",
     },
     CodeInfo {
         code: "E0822",
