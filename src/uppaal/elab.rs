@@ -721,6 +721,14 @@ impl Elab {
     fn prop(&self, e: &E, global: &Rc<Frame>, binds: &mut Vec<(String, i64)>) -> R<ta::Prop> {
         use ta::Prop;
         Ok(match e {
+            // `&` and `|` between state formulas (booleans) are `&&` and `||`; translators
+            // write them in queries.
+            E::Binary(A::BitAnd, a, b, _) if self.is_formula(a) && self.is_formula(b) => {
+                flat(true, self.prop(a, global, binds)?, self.prop(b, global, binds)?)
+            }
+            E::Binary(A::BitOr, a, b, _) if self.is_formula(a) && self.is_formula(b) => {
+                flat(false, self.prop(a, global, binds)?, self.prop(b, global, binds)?)
+            }
             E::Binary(A::And, a, b, _) => {
                 flat(true, self.prop(a, global, binds)?, self.prop(b, global, binds)?)
             }
@@ -766,6 +774,23 @@ impl Elab {
             }
             _ => self.data_prop(e, global, binds)?,
         })
+    }
+
+    /// True when `e` is syntactically a boolean state formula (a location test, a
+    /// comparison, a logical connective or a constant truth value).
+    fn is_formula(&self, e: &E) -> bool {
+        match e {
+            E::Field(..) | E::Bool(..) | E::Quant(ast::Quant::Forall | ast::Quant::Exists, ..) => {
+                true
+            }
+            E::Unary(UnOp::Not, ..) => true,
+            E::Binary(op, a, b, _) => match op {
+                A::And | A::Or | A::Imply | A::Lt | A::Le | A::Eq | A::Ne | A::Ge | A::Gt => true,
+                A::BitAnd | A::BitOr => self.is_formula(a) && self.is_formula(b),
+                _ => false,
+            },
+            _ => false,
+        }
     }
 
     fn data_prop(&self, e: &E, global: &Rc<Frame>, binds: &[(String, i64)]) -> R<ta::Prop> {
@@ -1059,8 +1084,16 @@ impl<'a> Exec<'a> {
                         "not a constant",
                     ));
                 };
-                if self.done != Expr::Bool(false) || k < 0 {
-                    return Err(self.err("E0820", sp, "a clock reset under a condition that depends on the state (or to a negative value) is outside the subset", "conditional reset"));
+                if k < 0 {
+                    return Err(self.err(
+                        "E0820",
+                        sp,
+                        format!("a clock cannot be reset to a negative value ({k})"),
+                        "negative reset",
+                    ));
+                }
+                if self.done != Expr::Bool(false) {
+                    return Err(self.err("E0820", sp, "a clock reset under a condition that depends on the state is outside the subset", "conditional reset"));
                 }
                 self.resets.retain(|(x, _, _)| x != c);
                 self.resets.push((*c, k, sp));

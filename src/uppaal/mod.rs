@@ -185,7 +185,8 @@ without a name or locations, or a transition whose `source`/`target` names no lo
     CodeInfo {
         code: "E0820",
         title: "clock reset outside the subset",
-        explanation: "Clocks are reset to non-negative constants, unconditionally on the edge: a \
+        explanation: "Clocks are reset to non-negative constants (a negative reset is refused), \
+unconditionally on the edge: a \
 reset inside an `if` whose condition depends on the state, or after a conditional `return`, \
 would make the edge's clock effect depend on data, which a timed game edge cannot express. Split \
 the edge into two with complementary guards.",
