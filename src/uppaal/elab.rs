@@ -86,7 +86,7 @@ pub struct LoadedQuery {
 pub struct Elab {
     file: FileId,
     pub net: Network,
-    warnings: Vec<Diagnostic>,
+    warnings: std::cell::RefCell<Vec<Diagnostic>>,
     /// `Process.name` of every process-local variable, clock and constant (for queries).
     qualified: HashMap<String, Place>,
 }
@@ -100,7 +100,7 @@ pub fn elaborate(file: FileId, name: &str, m: &Model) -> R<Elaborated> {
     let mut el = Elab {
         file,
         net: Network { name: name.to_string(), ..Network::default() },
-        warnings: Vec::new(),
+        warnings: Default::default(),
         qualified: HashMap::new(),
     };
     let mut globals = Scope { map: HashMap::new(), parent: None };
@@ -124,7 +124,7 @@ pub fn elaborate(file: FileId, name: &str, m: &Model) -> R<Elaborated> {
         el.net.queries.push(lq.query.clone());
         queries.push(lq);
     }
-    Ok(Elaborated { net: el.net, queries, warnings: el.warnings })
+    Ok(Elaborated { net: el.net, queries, warnings: el.warnings.into_inner() })
 }
 
 /// A process to create: its name, template and arguments (values or places).
@@ -273,17 +273,11 @@ impl Elab {
                 }))
             }
             ast::Base::Chan { urgent, broadcast } => {
-                if *urgent {
-                    return Err(super::parse::refuse(
-                        self.file,
-                        ty.span,
-                        "E0806",
-                        "an urgent channel",
-                    ));
-                }
                 let b = *broadcast;
                 Ok(self.tree(&sizes, &full, &mut |el, n| {
-                    Place::Chan(el.net.add_channel(n, b, origin.clone()))
+                    let c = el.net.add_channel(n, b, origin.clone());
+                    el.net.channels[c].urgent = *urgent;
+                    Place::Chan(c)
                 }))
             }
             ast::Base::Void => {
@@ -654,6 +648,17 @@ impl Elab {
                     }
                     edge.guard.data = Some(d);
                 }
+                if s.is_some_and(|(c, _)| self.net.channels[c].urgent)
+                    && !edge.guard.clocks.is_empty()
+                {
+                    let sp = tr.guard.as_ref().map_or(tr.span, |g| g.span());
+                    return Err(self.err(
+                        "E0812",
+                        sp,
+                        "an edge on an urgent channel cannot have a clock guard (as in UPPAAL)",
+                        "clock guard",
+                    ));
+                }
                 edge.sync = s.map(|(channel, send)| ta::SyncLabel {
                     channel,
                     dir: if send { ta::SyncDir::Send } else { ta::SyncDir::Receive },
@@ -716,6 +721,14 @@ impl Elab {
     fn prop(&self, e: &E, global: &Rc<Frame>, binds: &mut Vec<(String, i64)>) -> R<ta::Prop> {
         use ta::Prop;
         Ok(match e {
+            // `&` and `|` between state formulas (booleans) are `&&` and `||`; translators
+            // write them in queries.
+            E::Binary(A::BitAnd, a, b, _) if self.is_formula(a) && self.is_formula(b) => {
+                flat(true, self.prop(a, global, binds)?, self.prop(b, global, binds)?)
+            }
+            E::Binary(A::BitOr, a, b, _) if self.is_formula(a) && self.is_formula(b) => {
+                flat(false, self.prop(a, global, binds)?, self.prop(b, global, binds)?)
+            }
             E::Binary(A::And, a, b, _) => {
                 flat(true, self.prop(a, global, binds)?, self.prop(b, global, binds)?)
             }
@@ -761,6 +774,23 @@ impl Elab {
             }
             _ => self.data_prop(e, global, binds)?,
         })
+    }
+
+    /// True when `e` is syntactically a boolean state formula (a location test, a
+    /// comparison, a logical connective or a constant truth value).
+    fn is_formula(&self, e: &E) -> bool {
+        match e {
+            E::Field(..) | E::Bool(..) | E::Quant(ast::Quant::Forall | ast::Quant::Exists, ..) => {
+                true
+            }
+            E::Unary(UnOp::Not, ..) => true,
+            E::Binary(op, a, b, _) => match op {
+                A::And | A::Or | A::Imply | A::Lt | A::Le | A::Eq | A::Ne | A::Ge | A::Gt => true,
+                A::BitAnd | A::BitOr => self.is_formula(a) && self.is_formula(b),
+                _ => false,
+            },
+            _ => false,
+        }
     }
 
     fn data_prop(&self, e: &E, global: &Rc<Frame>, binds: &[(String, i64)]) -> R<ta::Prop> {
@@ -969,16 +999,27 @@ impl<'a> Exec<'a> {
 
     /// Warns (W0801) when an index variable's range is wider than the array.
     fn check_dyn_index(&self, idx: &Expr, len: usize, sp: Sp) {
+        let mut range = (i64::MIN, i64::MAX);
         if let Expr::Var(v) = idx {
-            let (lo, hi) = match self.el.net.vars[*v].kind {
+            range = match self.el.net.vars[*v].kind {
                 VarKind::Int { min, max } => (min, max),
                 VarKind::Bool => (0, 1),
             };
-            if lo >= 0 && hi < len as i64 {
-                return;
-            }
         }
-        let _ = (len, sp);
+        if range.0 >= 0 && range.1 < len as i64 {
+            return;
+        }
+        let d = Diagnostic::warning(
+            "W0801",
+            format!("this index may leave the array (size {len}) in some state"),
+        )
+        .at(self.el.span(sp), "index not known to be in bounds")
+        .note(format!(
+            "out of range, a read gives element {} and a write changes nothing (UPPAAL stops with an error)",
+            len - 1
+        ))
+        .help("give the index a type within the array's bounds (e.g. `int[0,N-1]` or a typedef)");
+        self.el.warnings.borrow_mut().push(d);
     }
 
     fn read(&self, p: &Place, sp: Sp) -> R<Expr> {
@@ -1043,8 +1084,16 @@ impl<'a> Exec<'a> {
                         "not a constant",
                     ));
                 };
-                if self.done != Expr::Bool(false) || k < 0 {
-                    return Err(self.err("E0820", sp, "a clock reset under a condition that depends on the state (or to a negative value) is outside the subset", "conditional reset"));
+                if k < 0 {
+                    return Err(self.err(
+                        "E0820",
+                        sp,
+                        format!("a clock cannot be reset to a negative value ({k})"),
+                        "negative reset",
+                    ));
+                }
+                if self.done != Expr::Bool(false) {
+                    return Err(self.err("E0820", sp, "a clock reset under a condition that depends on the state is outside the subset", "conditional reset"));
                 }
                 self.resets.retain(|(x, _, _)| x != c);
                 self.resets.push((*c, k, sp));
