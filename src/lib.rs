@@ -10,6 +10,7 @@
 
 pub mod cli;
 pub mod diagnostic;
+pub mod exec;
 pub mod export;
 pub mod ir;
 pub mod plan;

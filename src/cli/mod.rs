@@ -12,6 +12,7 @@ mod explain;
 mod fmt;
 pub mod io;
 mod load;
+pub mod simulate;
 pub mod solve;
 
 use crate::diagnostic::{self, Diagnostic};
@@ -54,6 +55,8 @@ pub enum Command {
     Build(build::Args),
     /// Solve the control query of a network (or a domain and a plan).
     Solve(solve::Args),
+    /// Run the controller of a plan against nature and report completion times.
+    Simulate(simulate::Args),
     /// Print what a stage makes of files: tokens, syntax tree, resolved model, ir.
     Dump(dump::Args),
     /// Print a file in canonical layout (or check that it is).
@@ -129,6 +132,12 @@ pub fn main() -> ExitCode {
         Command::Build(args) => build::run(args, &mut session),
         Command::Solve(args) => {
             if let Some(code) = solve::run(args, &mut session) {
+                session.flush();
+                return code;
+            }
+        }
+        Command::Simulate(args) => {
+            if let Some(code) = simulate::run(args, &mut session) {
                 session.flush();
                 return code;
             }

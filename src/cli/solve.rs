@@ -62,7 +62,7 @@ pub enum AlgorithmArg {
 }
 
 impl AlgorithmArg {
-    fn algorithm(self) -> solver::game::Algorithm {
+    pub fn algorithm(self) -> solver::game::Algorithm {
         use solver::game::Algorithm;
         match self {
             AlgorithmArg::Auto => Algorithm::Auto,
@@ -249,7 +249,7 @@ fn pick_query(net: &Network, n: usize) -> Result<&Query, Diagnostic> {
     Ok(&net.queries[n - 1])
 }
 
-fn default_memory() -> u64 {
+pub fn default_memory() -> u64 {
     let avail = std::fs::read_to_string("/proc/meminfo").ok().and_then(|s| {
         let line = s.lines().find(|l| l.starts_with("MemAvailable:"))?.to_string();
         line.split_whitespace().nth(1)?.parse::<u64>().ok()

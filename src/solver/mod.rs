@@ -30,6 +30,8 @@ pub struct Rendered {
     pub json: serde_json::Value,
     /// Explained through the origins of locations and edges.
     pub explained: String,
+    /// The strategy itself (for the executive, `exec`).
+    pub strategy: strategy::Strategy,
 }
 
 /// What a solve ends with.
@@ -69,6 +71,7 @@ pub fn decide(
             text: print::tiga_text(sys, &strat),
             json: print::json(sys, &strat),
             explained: print::explained(sys, &strat),
+            strategy: strat,
         })
     } else {
         None

@@ -1,0 +1,222 @@
+//! `tgac simulate DOMAIN PLAN`: solves the plan's game, then runs the controller
+//! found against nature (`--runs`, `--seed`, `--nature`) and prints per run the
+//! completion time and the trace, and over runs mean, variance, min and max.
+//!
+//! Exit status: 0 when every run met every constraint, 1 for errors in the input
+//! or a plan that has no controller (E1001), 3 for an internal error (a violation
+//! under the checked controller, E1003/E1004/E1007, or E0606).
+
+use super::Session;
+use super::solve::{AlgorithmArg, default_memory};
+use crate::diagnostic::Diagnostic;
+use crate::exec::simulate::{self, NatureMode, Report, SimOptions};
+use crate::exec::zone::{self, ZoneController};
+use crate::exec::{PlanModel, Who};
+use crate::ir::stn::Stn;
+use crate::solver::{self, Decision, Options, Verdict};
+use std::path::PathBuf;
+use std::process::ExitCode;
+use std::time::Duration;
+
+#[derive(clap::Args, Debug)]
+pub struct Args {
+    /// `DOMAIN.ddl PLAN` (a tgac PLAN unit or a PLATINUm plan).
+    #[arg(required = true, num_args = 1..=2, value_name = "[DOMAIN] PLAN")]
+    pub files: Vec<PathBuf>,
+    /// How many runs.
+    #[arg(long, default_value_t = 20)]
+    pub runs: usize,
+    /// Seed of nature's random choices (the same seed gives the same runs).
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// How nature ends her tokens.
+    #[arg(long, value_enum, default_value_t = NatureArg::Random)]
+    pub nature: NatureArg,
+    /// Ticks per time unit of the plan (the grid of the simulated times).
+    #[arg(long, default_value_t = 10, value_parser = clap::value_parser!(i64).range(1..=1000))]
+    pub resolution: i64,
+    /// Output: per run the completion time and trace, then the summary.
+    #[arg(long, value_enum, default_value_t = super::solve::Format::Human)]
+    pub format: super::solve::Format,
+    /// Print each run's trace (human format; JSON always has them).
+    #[arg(long)]
+    pub trace: bool,
+    /// Stop the solve after this many seconds without a verdict.
+    #[arg(long, value_name = "SECONDS")]
+    pub timeout: Option<f64>,
+    /// Stop the solve after this many symbolic states.
+    #[arg(long, value_name = "N")]
+    pub max_states: Option<usize>,
+    #[command(flatten)]
+    pub lowering: super::build::LowerArgs,
+}
+
+#[derive(Copy, Clone, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum NatureArg {
+    /// Uniform over her allowed ends (seeded)
+    Random,
+    /// As early as allowed
+    Earliest,
+    /// As late as allowed
+    Latest,
+    /// Reacts to catch the controller out: just after its next action, else late
+    Adversarial,
+}
+
+impl NatureArg {
+    fn mode(self) -> NatureMode {
+        match self {
+            NatureArg::Random => NatureMode::Random,
+            NatureArg::Earliest => NatureMode::Earliest,
+            NatureArg::Latest => NatureMode::Latest,
+            NatureArg::Adversarial => NatureMode::Adversarial,
+        }
+    }
+}
+
+/// Runs the command; `Some(code)` overrides the session's exit code.
+pub fn run(args: Args, session: &mut Session) -> Option<ExitCode> {
+    let loaded = super::load::load(&args.files, session);
+    if session.has_errors() {
+        return None;
+    }
+    let (net, p) = super::build::lower_loaded(session, &loaded, &args.lowering.options())?;
+    let domain = p.domain.and_then(|i| loaded.domains[i].as_ref());
+    let Some(query) = net.queries.first().cloned() else {
+        session.report([Diagnostic::error("E0605", "the network has no query")]);
+        return None;
+    };
+    let mut opts = Options {
+        max_states: args.max_states,
+        timeout: args.timeout.map(Duration::from_secs_f64),
+        max_memory: Some(default_memory()),
+        algorithm: AlgorithmArg::Auto.algorithm(),
+        progress: None,
+    };
+    let strategy = match solver::decide(&net, &query, &mut opts, true) {
+        Err(d) => return internal(session, d),
+        Ok(Decision::Unknown { limit, .. }) => {
+            session.report([Diagnostic::error(
+                "E1006",
+                format!("the solve stopped without a verdict ({limit}): there is no controller to simulate"),
+            )]);
+            return None;
+        }
+        Ok(Decision::Decided { verdict: Verdict::NotControllable, evidence, .. }) => {
+            let mut d = Diagnostic::error(
+                "E1001",
+                format!("the plan `{}` is not controllable: there is no controller to simulate", p.plan.name),
+            )
+            .help("`tgac solve --explain` prints nature's counter-play on the plan's tokens");
+            if let Some(ev) = evidence {
+                d = d.note(format!("nature wins with a counter-play of {} rules", ev.rules));
+            }
+            if let Some(span) = p.plan.origin.span {
+                d = d.at(span, "this plan");
+            }
+            session.report([d]);
+            return None;
+        }
+        Ok(Decision::Decided { evidence, .. }) => evidence?.strategy,
+    };
+    let edges = match zone::token_edges(&net, &p.plan) {
+        Ok(e) => e,
+        Err(d) => {
+            session.report([d]);
+            return None;
+        }
+    };
+    let n = p.plan.tokens().count();
+    let controllable = zone::controllable_tokens(&net, &edges, n);
+    let model = plan_model(&p.plan, domain, &controllable, args.resolution);
+    let ctl = match ZoneController::new(&net, &query, strategy, edges, args.resolution) {
+        Ok(c) => c,
+        Err(d) => return internal(session, d),
+    };
+    let sim = SimOptions { runs: args.runs, seed: args.seed, nature: args.nature.mode() };
+    match simulate::simulate(ctl, &model, &sim) {
+        Ok(report) => {
+            print_report(&args, &model, &report);
+            None
+        }
+        Err(d) => internal(session, d),
+    }
+}
+
+/// The plan's model with nature's tokens as the network has them.
+pub fn plan_model(
+    plan: &crate::ir::Plan,
+    domain: Option<&crate::ir::Domain>,
+    controllable: &[bool],
+    resolution: i64,
+) -> PlanModel {
+    let mut resolved = domain.and_then(|d| crate::plan::resolve(plan, d).0);
+    if let Some(r) = &mut resolved {
+        r.controllable = controllable.to_vec();
+    }
+    let stn = Stn::from_plan(plan, resolved.as_ref(), domain);
+    PlanModel::new(plan, stn, controllable, resolution)
+}
+
+fn internal(session: &mut Session, d: Diagnostic) -> Option<ExitCode> {
+    let code3 = matches!(d.code.as_str(), "E0606" | "E1003" | "E1004" | "E1007");
+    session.report([d]);
+    code3.then(|| {
+        session.flush();
+        ExitCode::from(3)
+    })
+}
+
+/// `println!` that ignores a closed stdout.
+macro_rules! out {
+    ($($t:tt)*) => {{
+        use std::io::Write;
+        let _ = writeln!(std::io::stdout().lock(), $($t)*);
+    }};
+}
+
+fn print_report(args: &Args, model: &PlanModel, report: &Report) {
+    let trace_json = |r: &simulate::Run| -> Vec<serde_json::Value> {
+        r.trace
+            .iter()
+            .map(|e| {
+                serde_json::json!({"time": model.units(e.time), "token": model.tokens[e.token].name, "by": e.by})
+            })
+            .collect()
+    };
+    match args.format {
+        super::solve::Format::Json => {
+            let runs: Vec<serde_json::Value> = report
+                .runs
+                .iter()
+                .map(|r| serde_json::json!({"completion": r.completion, "trace": trace_json(r)}))
+                .collect();
+            out!(
+                "{}",
+                serde_json::json!({"nature": args.nature.mode(), "seed": args.seed,
+                    "resolution": args.resolution, "runs": runs, "summary": report.summary})
+            );
+        }
+        super::solve::Format::Human => {
+            for (i, r) in report.runs.iter().enumerate() {
+                out!("run {}: completed at {}", i + 1, r.completion);
+                if args.trace {
+                    let events: Vec<String> = r
+                        .trace
+                        .iter()
+                        .map(|e| {
+                            let who = if e.by == Who::Nature { " (nature)" } else { "" };
+                            format!("{} {}{who}", model.units(e.time), model.tokens[e.token].name)
+                        })
+                        .collect();
+                    out!("  {}", events.join(", "));
+                }
+            }
+            let s = &report.summary;
+            out!(
+                "{} runs, every constraint met: completion mean {:.2} ± {:.2} (variance), min {}, max {}",
+                s.runs, s.mean, s.variance, s.min, s.max
+            );
+        }
+    }
+}

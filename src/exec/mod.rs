@@ -1,0 +1,351 @@
+//! Executing controllers: the [`Executive`] that a controller drives at run time,
+//! the plan-level monitor that checks every run against the plan's temporal network,
+//! the zone-strategy controller ([`zone::ZoneController`]) and the simulation of
+//! runs against nature ([`simulate`]).
+//!
+//! Time is counted in *ticks*, `ticks_per_unit` of them per time unit of the plan
+//! (10 by default), so that strict bounds (`x > 2`) are met exactly at the first
+//! tick after the bound. A controller is anything that implements [`Controller`]:
+//! it is told the ends of nature's tokens as they are observed and asked, at each
+//! instant, which of its tokens to end now and when it wants to be asked again.
+//! The zone strategy of a solved game is one; an STNU dispatcher is another.
+
+pub mod simulate;
+pub mod zone;
+
+use crate::diagnostic::{CodeInfo, Diagnostic};
+use crate::ir::stn::{ConstraintKind, Stn};
+use crate::ir::{Interval, Plan};
+
+/// A time in ticks.
+pub type Tick = i64;
+/// A token by its global index in the plan ([`Plan::tokens`] order).
+pub type TokenId = usize;
+
+/// What a controller answers at an instant.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Step {
+    /// The controller's tokens that end now, in the order it ended them.
+    pub ended: Vec<TokenId>,
+    pub next: Next,
+}
+
+/// When the controller wants to be asked again.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Next {
+    /// At this time at the latest (earlier if nature ends a token before).
+    At(Tick),
+    /// Only when nature ends a token.
+    Event,
+    /// The plan is executed: nothing is left to do.
+    Done,
+}
+
+/// A controller of a plan's execution.
+pub trait Controller {
+    /// Back to the start of the plan (time 0, nothing ended).
+    fn reset(&mut self);
+    /// Nature ended `token` at `now` (not before the last call).
+    fn observe(&mut self, now: Tick, token: TokenId) -> Result<(), Diagnostic>;
+    /// At `now` (not before the last call): the tokens to end now, and when to ask again.
+    fn decide(&mut self, now: Tick) -> Result<Step, Diagnostic>;
+}
+
+/// Who ended a token.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Who {
+    Controller,
+    Nature,
+}
+
+/// One event of a run: a token's end.
+#[derive(Clone, Debug, PartialEq, Eq, serde::Serialize)]
+pub struct Event {
+    pub time: Tick,
+    pub token: TokenId,
+    pub by: Who,
+}
+
+/// A token as the executive sees it.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct TokenInfo {
+    pub name: String,
+    pub timeline: usize,
+    /// The next token of the same timeline (which starts when this one ends).
+    pub next: Option<TokenId>,
+    /// The last token of its timeline (it lasts to the horizon).
+    pub last: bool,
+    pub controllable: bool,
+    /// Nature's duration bounds (time units) for nature's tokens.
+    pub contingent: Interval,
+}
+
+/// The plan as the executive and the simulation need it: its tokens, its temporal
+/// network, and the tick scale.
+#[derive(Clone, Debug)]
+pub struct PlanModel {
+    pub tokens: Vec<TokenInfo>,
+    /// The first token of every timeline (they start at time 0).
+    pub firsts: Vec<TokenId>,
+    pub stn: Stn,
+    pub horizon: i64,
+    pub ticks_per_unit: i64,
+}
+
+impl PlanModel {
+    /// The model of `plan`, whose token ends are the controller's where
+    /// `controllable` says so (in practice: as the network was lowered). The
+    /// temporal network should come from the same plan, with contingent links for
+    /// exactly the tokens that are nature's.
+    pub fn new(plan: &Plan, stn: Stn, controllable: &[bool], ticks_per_unit: i64) -> PlanModel {
+        let mut tokens = Vec::new();
+        let mut firsts = Vec::new();
+        for (i, tl) in plan.timelines.iter().enumerate() {
+            for (k, t) in tl.tokens.iter().enumerate() {
+                let g = plan.token_index(i, k);
+                if k == 0 {
+                    firsts.push(g);
+                }
+                let contingent = stn
+                    .contingent_links()
+                    .find(|c| c.token == Some(g))
+                    .map_or(t.duration, |c| c.bounds);
+                tokens.push(TokenInfo {
+                    name: t.id.clone(),
+                    timeline: i,
+                    next: (k + 1 < tl.tokens.len()).then(|| g + 1),
+                    last: k + 1 == tl.tokens.len(),
+                    controllable: controllable.get(g).copied().unwrap_or(true),
+                    contingent,
+                });
+            }
+        }
+        PlanModel { tokens, firsts, stn, horizon: plan.horizon, ticks_per_unit }
+    }
+
+    /// A time in plan units.
+    pub fn units(&self, t: Tick) -> f64 {
+        t as f64 / self.ticks_per_unit as f64
+    }
+}
+
+/// The executive: drives a [`Controller`] through a run, records its trace and
+/// checks every event against the plan's temporal network (a requirement broken
+/// under a checked controller is an internal error, E1003).
+pub struct Executive<'m, C: Controller> {
+    pub controller: C,
+    model: &'m PlanModel,
+    /// Time of every point of the temporal network, once known.
+    points: Vec<Option<Tick>>,
+    trace: Vec<Event>,
+    now: Tick,
+    done: bool,
+}
+
+impl<'m, C: Controller> Executive<'m, C> {
+    pub fn new(controller: C, model: &'m PlanModel) -> Executive<'m, C> {
+        let mut ex = Executive {
+            controller,
+            model,
+            points: Vec::new(),
+            trace: Vec::new(),
+            now: 0,
+            done: false,
+        };
+        ex.reset();
+        ex
+    }
+
+    /// Back to time 0 for a new run.
+    pub fn reset(&mut self) {
+        self.controller.reset();
+        self.points = vec![None; self.model.stn.points.len()];
+        self.points[Stn::ZERO] = Some(0);
+        self.trace.clear();
+        self.now = 0;
+        self.done = false;
+    }
+
+    pub fn trace(&self) -> &[Event] {
+        &self.trace
+    }
+
+    pub fn is_done(&self) -> bool {
+        self.done
+    }
+
+    /// When `token` ended in this run, if it did.
+    pub fn end_of(&self, token: TokenId) -> Option<Tick> {
+        self.points[self.model.stn.end(token)]
+    }
+
+    /// Nature ended `token` at `now`.
+    pub fn observe(&mut self, now: Tick, token: TokenId) -> Result<(), Diagnostic> {
+        self.advance(now)?;
+        self.controller.observe(now, token)?;
+        self.record(now, token, Who::Nature)
+    }
+
+    /// At `now`: which tokens the controller ends now, and when to ask again.
+    pub fn step(&mut self, now: Tick) -> Result<Step, Diagnostic> {
+        self.advance(now)?;
+        let step = self.controller.decide(now)?;
+        for &t in &step.ended {
+            self.record(now, t, Who::Controller)?;
+        }
+        if step.next == Next::Done {
+            self.done = true;
+            if let Some(t) = (0..self.model.tokens.len()).find(|&t| self.end_of(t).is_none()) {
+                return Err(Diagnostic::error(
+                    "E1003",
+                    format!(
+                        "internal error: the controller says the plan is executed but token {} has not ended",
+                        self.model.tokens[t].name
+                    ),
+                ));
+            }
+        }
+        Ok(step)
+    }
+
+    fn advance(&mut self, now: Tick) -> Result<(), Diagnostic> {
+        if now < self.now {
+            return Err(Diagnostic::error(
+                "E1005",
+                format!(
+                    "event at {} is before the last one ({})",
+                    self.model.units(now),
+                    self.model.units(self.now)
+                ),
+            ));
+        }
+        self.now = now;
+        self.check_overdue()
+    }
+
+    fn record(&mut self, now: Tick, token: TokenId, by: Who) -> Result<(), Diagnostic> {
+        let p = self.model.stn.end(token);
+        if self.points[p].is_some() {
+            return Err(Diagnostic::error(
+                "E1005",
+                format!("token {} ended twice", self.model.tokens[token].name),
+            ));
+        }
+        self.points[p] = Some(now);
+        self.trace.push(Event { time: now, token, by });
+        self.check_point(p)
+    }
+
+    /// Every constraint between `p` and a point already known.
+    fn check_point(&self, p: usize) -> Result<(), Diagnostic> {
+        let s = self.model.ticks_per_unit;
+        for c in self.model.stn.constraints.iter().filter(|c| c.from == p || c.to == p) {
+            let (Some(a), Some(b)) = (self.points[c.from], self.points[c.to]) else { continue };
+            let d = b - a;
+            if d < c.bounds.lb * s || c.bounds.ub.is_some_and(|u| d > u * s) {
+                return Err(self.violation(c, Some(d)));
+            }
+        }
+        Ok(())
+    }
+
+    /// Upper bounds from a known point to one still unknown that time has passed.
+    fn check_overdue(&self) -> Result<(), Diagnostic> {
+        let s = self.model.ticks_per_unit;
+        for c in &self.model.stn.constraints {
+            let (Some(a), None, Some(u)) = (self.points[c.from], self.points[c.to], c.bounds.ub)
+            else {
+                continue;
+            };
+            if self.now - a > u * s {
+                return Err(self.violation(c, None));
+            }
+        }
+        Ok(())
+    }
+
+    fn violation(&self, c: &crate::ir::stn::StnConstraint, d: Option<Tick>) -> Diagnostic {
+        let (from, to) = &c.names;
+        let what = match c.kind {
+            ConstraintKind::Requirement => "requirement",
+            ConstraintKind::Contingent => "contingent duration",
+        };
+        let got = match d {
+            Some(d) => format!("it is {}", self.model.units(d)),
+            None => format!("at {} {to} has not happened yet", self.model.units(self.now)),
+        };
+        let mut diag = Diagnostic::error(
+            "E1003",
+            format!(
+                "internal error: a run under a checked controller breaks the {what} {to} - {from} in {} ({got})",
+                c.bounds
+            ),
+        )
+        .help("this is a bug of tgac (solver, lowering or executive); please report it with the plan and the seed");
+        if let Some(span) = c.origin.span {
+            diag = diag.at(span, c.origin.what.clone());
+        }
+        diag
+    }
+}
+
+/// Codes of the execution stage (`tgac simulate` and the executive).
+pub const CODES: &[CodeInfo] = &[
+    CodeInfo {
+        code: "E1001",
+        title: "no controller: the plan is not controllable",
+        explanation: "`tgac simulate` runs the controller that `tgac solve` finds. The game of this \
+plan is lost: nature has a counter-play that breaks a constraint whatever the executive does, so \
+no strategy exists and nothing can be simulated. `tgac solve --explain` prints nature's counter-play \
+on the plan's tokens; loosen the plan's bounds or make the tokens that nature exploits controllable.",
+    },
+    CodeInfo {
+        code: "E1002",
+        title: "the network does not show the plan's tokens",
+        explanation: "The executive follows a strategy on the network lowered from the plan and \
+reports token ends; it finds the edges that end a token through their origins (`token ID`). The \
+network given has no such edge for some token (it was not lowered from this plan, or by an \
+encoding whose edges do not name tokens). Simulate the plan with its domain and the paper encoding.",
+    },
+    CodeInfo {
+        code: "E1003",
+        title: "internal error: a run breaks a constraint under a checked controller",
+        explanation: "Every simulated run is monitored twice: on the network (no move of nature may \
+lead the Observer to its error location, or the query's safety to fail) and on the plan's temporal \
+network (every requirement and duration between token ends that have happened, and every deadline \
+that time has passed). The controller was checked in closed loop before it ran, so a violation is \
+a bug of tgac (solver, lowering or executive). Please report it with the plan and the seed. The \
+exit status is 3.",
+    },
+    CodeInfo {
+        code: "E1004",
+        title: "internal error: the strategy has no rule for the state reached",
+        explanation: "At some instant of a run, the controller's strategy had no rule (neither wait \
+nor take a transition) for the discrete state and clock valuation reached, or time passed beyond an \
+invariant. A checked strategy covers every state its closed loop reaches, so this is a bug of tgac. \
+The exit status is 3.",
+    },
+    CodeInfo {
+        code: "E1005",
+        title: "an observed event is not possible here",
+        explanation: "The executive was told that nature ended a token that is not nature's, has not \
+started, has already ended, or ends at a time that the model does not allow from the state reached \
+(outside its value's duration), or an event came before an earlier one. The controller only works \
+for the world that the model describes.",
+    },
+    CodeInfo {
+        code: "E1006",
+        title: "no verdict within the limits: nothing to simulate",
+        explanation: "`tgac simulate` solves the plan first; the solve stopped at a limit \
+(`--timeout`, `--max-states`, memory) before a verdict, so there is no controller to run. Raise \
+the limit.",
+    },
+    CodeInfo {
+        code: "E1007",
+        title: "internal error: a run does not progress",
+        explanation: "A simulated run took more than the step limit of moves without reaching the \
+end of the plan, or the controller waited for nature while nature had nothing left to do. A checked \
+controller always makes progress, so this is a bug of tgac. The exit status is 3.",
+    },
+];
