@@ -10,9 +10,7 @@ use super::Session;
 use super::solve::{AlgorithmArg, default_memory};
 use crate::diagnostic::Diagnostic;
 use crate::exec::simulate::{self, NatureMode, Report, SimOptions};
-use crate::exec::zone::{self, ZoneController};
 use crate::exec::{PlanModel, Who};
-use crate::ir::stn::Stn;
 use crate::solver::{self, Decision, Options, Verdict};
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -119,20 +117,15 @@ pub fn run(args: Args, session: &mut Session) -> Option<ExitCode> {
         }
         Ok(Decision::Decided { evidence, .. }) => evidence?.strategy,
     };
-    let edges = match zone::token_edges(&net, &p.plan) {
-        Ok(e) => e,
-        Err(d) => {
-            session.report([d]);
-            return None;
-        }
-    };
-    let n = p.plan.tokens().count();
-    let controllable = zone::controllable_tokens(&net, &edges, n);
-    let model = plan_model(&p.plan, domain, &controllable, args.resolution);
-    let ctl = match ZoneController::new(&net, &query, strategy, edges, args.resolution) {
-        Ok(c) => c,
-        Err(d) => return internal(session, d),
-    };
+    let (model, ctl) =
+        match crate::exec::zone_controller(&net, &query, strategy, &p.plan, domain, args.resolution) {
+            Ok(x) => x,
+            Err(d) if d.code == "E1002" => {
+                session.report([d]);
+                return None;
+            }
+            Err(d) => return internal(session, d),
+        };
     let sim = SimOptions { runs: args.runs, seed: args.seed, nature: args.nature.mode() };
     match simulate::simulate(ctl, &model, &sim) {
         Ok(report) => {
@@ -141,21 +134,6 @@ pub fn run(args: Args, session: &mut Session) -> Option<ExitCode> {
         }
         Err(d) => internal(session, d),
     }
-}
-
-/// The plan's model with nature's tokens as the network has them.
-pub fn plan_model(
-    plan: &crate::ir::Plan,
-    domain: Option<&crate::ir::Domain>,
-    controllable: &[bool],
-    resolution: i64,
-) -> PlanModel {
-    let mut resolved = domain.and_then(|d| crate::plan::resolve(plan, d).0);
-    if let Some(r) = &mut resolved {
-        r.controllable = controllable.to_vec();
-    }
-    let stn = Stn::from_plan(plan, resolved.as_ref(), domain);
-    PlanModel::new(plan, stn, controllable, resolution)
 }
 
 fn internal(session: &mut Session, d: Diagnostic) -> Option<ExitCode> {

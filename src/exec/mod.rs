@@ -79,6 +79,9 @@ pub struct TokenInfo {
     pub controllable: bool,
     /// Nature's duration bounds (time units) for nature's tokens.
     pub contingent: Interval,
+    /// Absolute end bounds that bind nature too: an observed timeline's tokens
+    /// happen as the observation says (unbounded for the others).
+    pub observed_end: Interval,
 }
 
 /// The plan as the executive and the simulation need it: its tokens, its temporal
@@ -107,10 +110,13 @@ impl PlanModel {
                 if k == 0 {
                     firsts.push(g);
                 }
-                let contingent = stn
-                    .contingent_links()
-                    .find(|c| c.token == Some(g))
-                    .map_or(t.duration, |c| c.bounds);
+                let contingent = match tl.external {
+                    true => t.duration,
+                    false => {
+                        stn.contingent_links().find(|c| c.token == Some(g)).map_or(t.duration, |c| c.bounds)
+                    }
+                };
+                let observed_end = if tl.external { t.end } else { Interval::ANY_NONNEG };
                 tokens.push(TokenInfo {
                     name: t.id.clone(),
                     timeline: i,
@@ -118,6 +124,7 @@ impl PlanModel {
                     last: k + 1 == tl.tokens.len(),
                     controllable: controllable.get(g).copied().unwrap_or(true),
                     contingent,
+                    observed_end,
                 });
             }
         }
@@ -128,6 +135,29 @@ impl PlanModel {
     pub fn units(&self, t: Tick) -> f64 {
         t as f64 / self.ticks_per_unit as f64
     }
+}
+
+/// The zone controller of `strategy` (a checked strategy of `query` on `net`, the
+/// network lowered from `plan` over `domain`) and the plan's model, with
+/// `ticks_per_unit` ticks per time unit.
+pub fn zone_controller<'n>(
+    net: &'n crate::ta::Network,
+    query: &crate::ta::Query,
+    strategy: crate::solver::strategy::Strategy,
+    plan: &Plan,
+    domain: Option<&crate::ir::Domain>,
+    ticks_per_unit: i64,
+) -> Result<(PlanModel, zone::ZoneController<'n>), Diagnostic> {
+    let edges = zone::token_edges(net, plan)?;
+    let controllable = zone::controllable_tokens(net, &edges, plan.tokens().count());
+    let mut resolved = domain.and_then(|d| crate::plan::resolve(plan, d).0);
+    if let Some(r) = &mut resolved {
+        r.controllable = controllable.clone();
+    }
+    let stn = Stn::from_plan(plan, resolved.as_ref(), domain);
+    let model = PlanModel::new(plan, stn, &controllable, ticks_per_unit);
+    let ctl = zone::ZoneController::new(net, query, strategy, edges, ticks_per_unit)?;
+    Ok((model, ctl))
 }
 
 /// The executive: drives a [`Controller`] through a run, records its trace and

@@ -132,9 +132,11 @@ impl World<'_> {
     /// Nature's window for a token started at `start`, in ticks.
     fn bounds(&self, token: TokenId, start: Tick) -> (Tick, Tick) {
         let s = self.model.ticks_per_unit;
-        let b = self.model.tokens[token].contingent;
-        let lo = start + b.lb * s;
-        let hi = b.ub.map_or((self.model.horizon * s).max(lo), |u| start + u * s);
+        let t = &self.model.tokens[token];
+        let (b, e) = (t.contingent, t.observed_end);
+        let lo = (start + b.lb * s).max(e.lb * s);
+        let hi = b.ub.map_or(self.model.horizon * s, |u| start + u * s);
+        let hi = e.ub.map_or(hi, |u| hi.min(u * s));
         (lo, hi.max(lo))
     }
 

@@ -1,0 +1,270 @@
+//! The executive and `tgac simulate`: runs of the controllers of the example plans
+//! against every kind of nature meet every constraint, seeded runs are
+//! reproducible, the plan-level monitor catches a controller that breaks a
+//! requirement, and each code of the stage (E1001-E1007) is produced where it
+//! should be.
+
+mod builders;
+
+use tgac::diagnostic::Diagnostic;
+use tgac::exec::simulate::{self, NatureMode, SimOptions};
+use tgac::exec::{self, Controller, Executive, Next, PlanModel, Step, Tick, TokenId, Who};
+use tgac::ir::{Domain, Plan};
+use tgac::solver::strategy::{Player, Strategy};
+use tgac::solver::{self, Decision, Options, Verdict};
+use tgac::ta::lower;
+use tgac::ta::{Network, Query};
+
+const MODES: [NatureMode; 4] =
+    [NatureMode::Random, NatureMode::Earliest, NatureMode::Latest, NatureMode::Adversarial];
+
+fn example(dir: &str, domain: &str, plan: &str) -> (Domain, Plan) {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("examples").join(dir);
+    builders::load(&root.join(domain), &root.join(plan)).unwrap_or_else(|e| panic!("{e:#?}"))
+}
+
+fn stnu(name: &str) -> (Domain, Plan) {
+    example("stnu", "stnu.ddl", &format!("{name}.plan"))
+}
+
+fn network(d: &Domain, p: &Plan) -> Network {
+    let (net, diags) = lower::lower(Some(d), p, &lower::Options::default());
+    assert!(!tgac::diagnostic::has_errors(&diags), "{diags:#?}");
+    net.expect("a network")
+}
+
+/// The verdict and, when controllable, the checked strategy.
+fn solve(net: &Network) -> (Verdict, Option<Strategy>) {
+    let q = &net.queries[0];
+    match solver::decide(net, q, &mut Options::default(), true).expect("solves") {
+        Decision::Decided { verdict, evidence, .. } => {
+            let s = evidence.expect("evidence").strategy;
+            (verdict, (s.player == Player::Controller).then_some(s))
+        }
+        Decision::Unknown { limit, .. } => panic!("no verdict: {limit}"),
+    }
+}
+
+fn run_sims(d: &Domain, p: &Plan, opts: &SimOptions) -> Result<simulate::Report, Diagnostic> {
+    let net = network(d, p);
+    let (verdict, strat) = solve(&net);
+    assert_eq!(verdict, Verdict::Controllable);
+    let (model, ctl) =
+        exec::zone_controller(&net, &net.queries[0], strat.unwrap(), p, Some(d), 10)?;
+    simulate::simulate(ctl, &model, opts)
+}
+
+/// The DC plan of DESIGN.md §4: every run of every nature meets every constraint;
+/// c (nature's, in [1, 3]) and b (the executive's, by 2, with c - b in [0, 1]) end as
+/// the hand solution says: b at c when c comes by 2, else at 2.
+#[test]
+fn dc_plan_runs_meet_every_constraint() {
+    let (d, p) = stnu("dc");
+    for nature in MODES {
+        for seed in 0..3 {
+            let opts = SimOptions { runs: 30, seed, nature };
+            let report = run_sims(&d, &p, &opts).unwrap_or_else(|e| panic!("{nature:?}: {e:#?}"));
+            assert_eq!(report.runs.len(), 30);
+            for r in &report.runs {
+                let at = |tok: TokenId| r.trace.iter().find(|e| e.token == tok).unwrap().time;
+                let (c, b) = (at(0), at(2));
+                assert_eq!(b, c.min(20), "{nature:?} {:?}", r.trace);
+                assert_eq!(r.completion, c.max(b) as f64 / 10.0);
+            }
+            let s = &report.summary;
+            assert!(1.0 <= s.min && s.max <= 3.0 && s.min <= s.mean && s.mean <= s.max, "{s:?}");
+        }
+    }
+    let earliest = run_sims(&d, &p, &SimOptions { runs: 3, seed: 0, nature: NatureMode::Earliest });
+    assert_eq!(earliest.unwrap().summary.mean, 1.0);
+    let latest = run_sims(&d, &p, &SimOptions { runs: 3, seed: 0, nature: NatureMode::Latest });
+    assert_eq!(latest.unwrap().summary.mean, 3.0);
+}
+
+#[test]
+fn seeded_runs_are_reproducible() {
+    let (d, p) = stnu("dc");
+    let traces = |seed| {
+        let opts = SimOptions { runs: 10, seed, nature: NatureMode::Random };
+        let r = run_sims(&d, &p, &opts).unwrap();
+        r.runs.into_iter().map(|r| r.trace).collect::<Vec<_>>()
+    };
+    assert_eq!(traces(7), traces(7));
+    assert_ne!(traces(7), traces(8));
+}
+
+/// The rover plans: 20 runs under each nature, all monitored.
+#[test]
+fn rover_plans_run_under_every_nature() {
+    for plan in ["rover_1p1w.plan", "rover_2p2w.plan"] {
+        let (d, p) = example("rover", "rover.ddl", plan);
+        for nature in MODES {
+            let opts = SimOptions { runs: 20, seed: 1, nature };
+            let r = run_sims(&d, &p, &opts).unwrap_or_else(|e| panic!("{plan} {nature:?}: {e:#?}"));
+            assert!(r.summary.min > 0.0 && r.summary.max <= p.horizon as f64, "{:?}", r.summary);
+        }
+    }
+}
+
+/// The executive fed by hand: it waits for b's deadline (2), and ends b as soon as
+/// nature ends c before it.
+#[test]
+fn executive_reacts_to_observations() {
+    let (d, p) = stnu("dc");
+    let net = network(&d, &p);
+    let strat = solve(&net).1.unwrap();
+    let (model, ctl) = exec::zone_controller(&net, &net.queries[0], strat, &p, Some(&d), 10).unwrap();
+    let mut ex = Executive::new(ctl, &model);
+    assert_eq!(ex.step(0).unwrap(), Step { ended: vec![], next: Next::At(20) });
+    ex.observe(15, 0).unwrap();
+    assert_eq!(ex.step(15).unwrap().ended, vec![2]);
+    // A controllable token cannot be observed: E1005.
+    ex.reset();
+    assert_eq!(ex.observe(5, 2).unwrap_err().code, "E1005");
+    // Nature's token before its duration allows (c in [1, 3]): E1005.
+    ex.reset();
+    assert_eq!(ex.observe(5, 0).unwrap_err().code, "E1005");
+    assert_eq!(ex.trace().len(), 0);
+    ex.reset();
+    ex.observe(12, 0).unwrap();
+    assert_eq!(ex.trace()[0].by, Who::Nature);
+}
+
+/// A controller that ends `b` at once, whatever happens.
+struct Hasty {
+    done: bool,
+}
+
+impl Controller for Hasty {
+    fn reset(&mut self) {
+        self.done = false;
+    }
+    fn observe(&mut self, _: Tick, _: TokenId) -> Result<(), Diagnostic> {
+        Ok(())
+    }
+    fn decide(&mut self, _: Tick) -> Result<Step, Diagnostic> {
+        let ended = if self.done { vec![] } else { vec![2] };
+        self.done = true;
+        Ok(Step { ended, next: Next::Event })
+    }
+}
+
+fn stnu_model(name: &str) -> (Plan, PlanModel) {
+    let (d, p) = stnu(name);
+    let net = network(&d, &p);
+    let strat = Strategy { player: Player::Controller, states: vec![] };
+    let (model, _) = exec::zone_controller(&net, &net.queries[0], strat, &p, Some(&d), 10).unwrap();
+    (p, model)
+}
+
+/// The plan-level monitor is the controller's judge: ending b at 0 and c at 2
+/// breaks `b END-END [0, 1] c` (E1003); with nature at 1 it holds.
+#[test]
+fn monitor_catches_a_broken_requirement() {
+    let (_, model) = stnu_model("dc");
+    let mut ex = Executive::new(Hasty { done: false }, &model);
+    assert_eq!(ex.step(0).unwrap().ended, vec![2]);
+    let err = ex.observe(20, 0).unwrap_err();
+    assert_eq!(err.code, "E1003", "{err:#?}");
+    assert!(err.message.contains("end of c - end of b in [0, 1]"), "{}", err.message);
+    ex.reset();
+    ex.step(0).unwrap();
+    ex.observe(10, 0).unwrap();
+    // Time passing beyond an upper bound is caught before the event: c by 3.
+    ex.reset();
+    ex.step(0).unwrap();
+    assert_eq!(ex.step(31).unwrap_err().code, "E1003");
+}
+
+/// A controller that waits for nature when nothing runs: the simulation says the run
+/// does not progress (E1007).
+#[test]
+fn a_run_that_does_not_progress_is_e1007() {
+    let (_, mut model) = stnu_model("dc");
+    model.tokens.iter_mut().for_each(|t| t.controllable = true);
+    let err = simulate::simulate(Hasty { done: false }, &model, &SimOptions::default());
+    assert_eq!(err.unwrap_err().code, "E1007");
+}
+
+/// A strategy without rules leaves the zone controller with nothing to do: E1004.
+#[test]
+fn a_strategy_without_rules_is_e1004() {
+    let (d, p) = stnu("dc");
+    let net = network(&d, &p);
+    let strat = Strategy { player: Player::Controller, states: vec![] };
+    let (model, ctl) = exec::zone_controller(&net, &net.queries[0], strat, &p, Some(&d), 10).unwrap();
+    let err = simulate::simulate(ctl, &model, &SimOptions::default()).unwrap_err();
+    assert_eq!(err.code, "E1004", "{err:#?}");
+}
+
+/// A network that does not come from the plan: E1002.
+#[test]
+fn a_network_without_the_plans_tokens_is_e1002() {
+    let (d, p) = stnu("dc");
+    let mut b = tgac::ta::builder::NetBuilder::new("other");
+    let a = b.automaton("A");
+    let l = b.loc(a, "l");
+    let net = b.build();
+    let q = Query::Reach { goal: tgac::ta::Prop::At(a, l) };
+    let strat = Strategy { player: Player::Controller, states: vec![] };
+    let err = exec::zone_controller(&net, &q, strat, &p, Some(&d), 10).err().unwrap();
+    assert_eq!(err.code, "E1002");
+}
+
+fn tgac(args: &[&str]) -> std::process::Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_tgac"))
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .args(args)
+        .output()
+        .expect("runs tgac")
+}
+
+/// The command: the DC plan's runs in JSON, the not-DC plan refused with E1001, a
+/// solve stopped at a limit refused with E1006.
+#[test]
+fn simulate_command() {
+    let dir = "examples/stnu/";
+    let out = tgac(&[
+        "simulate",
+        &format!("{dir}stnu.ddl"),
+        &format!("{dir}dc.plan"),
+        "--runs",
+        "4",
+        "--seed",
+        "3",
+        "--format",
+        "json",
+    ]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["runs"].as_array().unwrap().len(), 4);
+    assert_eq!(v["runs"][0]["trace"].as_array().unwrap().len(), 4);
+    assert!(v["summary"]["mean"].as_f64().unwrap() >= 1.0);
+    let again = tgac(&[
+        "simulate",
+        &format!("{dir}stnu.ddl"),
+        &format!("{dir}dc.plan"),
+        "--runs",
+        "4",
+        "--seed",
+        "3",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(out.stdout, again.stdout);
+
+    let out = tgac(&["simulate", &format!("{dir}stnu.ddl"), &format!("{dir}not_dc.plan")]);
+    assert_eq!(out.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("E1001") && err.contains("not controllable"), "{err}");
+
+    let out = tgac(&[
+        "simulate",
+        &format!("{dir}stnu.ddl"),
+        &format!("{dir}dc.plan"),
+        "--max-states",
+        "1",
+    ]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("E1006"));
+}
