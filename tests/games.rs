@@ -915,3 +915,109 @@ fn rover_cells_are_decided_within_a_state_cap() {
         }
     }
 }
+
+/// Time-optimal games (`--objective time`), solved by hand. From `l0` the controller
+/// picks a way at once: through `n`, where nature ends within [1, `nat`] of entering,
+/// or through `m`, which it leaves itself exactly `ctl` after entering. The worst
+/// case of the first way is `nat`, of the second `ctl`: the optimum is the smaller.
+fn two_ways(nat: i64, ctl: i64) -> (Network, Query) {
+    let mut b = NetBuilder::new("two_ways");
+    let x = b.clock("x");
+    let a = b.automaton("A");
+    let l0 = b.loc(a, "l0");
+    let n = b.loc(a, "n");
+    let m = b.loc(a, "m");
+    let goal = b.loc(a, "goal");
+    b.loc_mut(a, l0).inv(x, 0);
+    b.loc_mut(a, n).inv(x, nat);
+    b.loc_mut(a, m).inv(x, ctl);
+    b.edge(a, l0, n).reset(x);
+    b.edge(a, l0, m).reset(x);
+    b.edge(a, n, goal).when(x, Rel::Ge, 1).nature();
+    b.edge(a, m, goal).when(x, Rel::Ge, ctl);
+    (b.build(), Query::Reach { goal: at(a, goal) })
+}
+
+fn optimum(net: &Network, q: &Query) -> (i64, solver::Rendered) {
+    use tgac::solver::optimal::{TimeOutcome, time_optimal};
+    match time_optimal(net, q, &mut Options::default()).expect("solves") {
+        TimeOutcome::Optimal { bound, evidence, .. } => (bound, evidence),
+        TimeOutcome::Plain(_) => panic!("not won"),
+    }
+}
+
+#[test]
+fn time_optimal_games() {
+    // Nature's way (worst 5) against the controller's (exactly 3, or 7).
+    let (net, q) = two_ways(5, 3);
+    let (t, ev) = optimum(&net, &q);
+    assert_eq!(t, 3);
+    assert!(ev.text.contains("A.l0->A.m"), "{}", ev.text);
+    let (net, q) = two_ways(5, 7);
+    let (t, ev) = optimum(&net, &q);
+    assert_eq!(t, 5);
+    assert!(ev.text.contains("A.l0->A.n"), "{}", ev.text);
+    // A strict bound: the goal needs x > 2, so the least integer bound is 3.
+    let mut o = one();
+    o.b.loc_mut(o.a, o.l0).inv(o.x, 4);
+    o.b.edge(o.a, o.l0, o.goal).when(o.x, Rel::Gt, 2);
+    let q = Query::Reach { goal: at(o.a, o.goal) };
+    assert_eq!(optimum(&o.b.build(), &q).0, 3);
+    // The goal at once: 0.
+    let o = one();
+    let q = Query::Reach { goal: at(o.a, o.l0) };
+    assert_eq!(optimum(&o.b.build(), &q).0, 0);
+}
+
+/// The optimum claimed is what the worst play of the closed loop takes: the
+/// strategy of bound T wins `goal ∧ t <= T` and loses `goal ∧ t <= T - 1`.
+#[test]
+fn time_optimum_is_the_worst_closed_loop_play() {
+    use tgac::solver::check::closed_loop_wins;
+    use tgac::solver::game::Objective;
+    use tgac::solver::optimal::with_time;
+    use tgac::solver::semantics::System;
+    for (nat, ctl) in [(5, 3), (5, 7), (2, 2)] {
+        let (net, q) = two_ways(nat, ctl);
+        let (t, ev) = optimum(&net, &q);
+        assert_eq!(t, nat.min(ctl));
+        for (bound, wins) in [(t, true), (t - 1, false)] {
+            let (n, qt) = with_time(&net, &q, bound).unwrap();
+            let obj = Objective::of(&qt);
+            let sys = System::new(&n, &[&obj.goal, &obj.bad]).unwrap();
+            assert_eq!(closed_loop_wins(&sys, &obj, &ev.strategy).unwrap(), wins, "{nat} {ctl} {bound}");
+        }
+    }
+}
+
+/// Safety objectives have no time to minimise: E0630.
+#[test]
+fn time_objective_needs_reachability() {
+    let o = one();
+    let q = Query::Safety { safe: not(at(o.a, o.bad)) };
+    let r = tgac::solver::optimal::time_optimal(&o.b.build(), &q, &mut Options::default());
+    assert_eq!(r.err().map(|d| d.code), Some("E0630".into()));
+}
+
+/// A bound beyond the zones' range is refused (E0631); a loose claim fails the tightness check
+/// (E0632).
+#[test]
+fn time_bounds_out_of_range_or_loose() {
+    use tgac::solver::optimal::{check_tight, with_time};
+    // Two waits of 3e8 in a row: 6e8 is beyond the zones' 536,870,911.
+    let mut o = one();
+    let mid = o.b.loc(o.a, "mid");
+    o.b.loc_mut(o.a, o.l0).inv(o.x, 300_000_000);
+    o.b.loc_mut(o.a, mid).inv(o.x, 300_000_000);
+    o.b.edge(o.a, o.l0, mid).when(o.x, Rel::Ge, 300_000_000).reset(o.x);
+    o.b.edge(o.a, mid, o.goal).when(o.x, Rel::Ge, 300_000_000);
+    let q = Query::Reach { goal: at(o.a, o.goal) };
+    let r = tgac::solver::optimal::time_optimal(&o.b.build(), &q, &mut Options::default());
+    assert_eq!(r.err().map(|d| d.code), Some("E0631".into()));
+    let (net, q) = two_ways(5, 3);
+    let (t, ev) = optimum(&net, &q);
+    let (n, _) = with_time(&net, &q, t + 1).unwrap();
+    let err = check_tight(&n, &q, t + 1, &ev.strategy).unwrap_err();
+    assert_eq!(err.code, "E0632");
+    assert!(check_tight(&n, &q, t, &ev.strategy).is_ok());
+}

@@ -47,6 +47,10 @@ pub struct Args {
     /// Which game algorithm.
     #[arg(long, value_enum, default_value_t = AlgorithmArg::Auto)]
     pub algorithm: AlgorithmArg,
+    /// `control`: decide the query; `time`: also minimise the worst-case time to
+    /// its goal (reachability queries; UPPAAL-TIGA's `control_t*`).
+    #[arg(long, value_enum, default_value_t = ObjectiveArg::Control)]
+    pub objective: ObjectiveArg,
     #[command(flatten)]
     pub lowering: super::build::LowerArgs,
 }
@@ -70,6 +74,14 @@ impl AlgorithmArg {
             AlgorithmArg::Backward => Algorithm::Backward,
         }
     }
+}
+
+#[derive(Copy, Clone, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum ObjectiveArg {
+    /// Any winning strategy
+    Control,
+    /// A strategy that minimises the worst-case time to the goal
+    Time,
 }
 
 #[derive(Copy, Clone, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -111,6 +123,29 @@ pub fn run(args: Args, session: &mut Session) -> Option<ExitCode> {
             None
         },
     };
+    if args.objective == ObjectiveArg::Time {
+        let outcome = solver::optimal::time_optimal(&net, &query, &mut opts);
+        progress.clear();
+        return match outcome {
+            Ok(solver::optimal::TimeOutcome::Plain(d)) => report(&args, &d, None, session),
+            Ok(solver::optimal::TimeOutcome::Optimal { bound, evidence: ev, stats, solves, .. }) => {
+                let d = Decision::Decided {
+                    verdict: Verdict::Controllable,
+                    stats,
+                    evidence: evidence.then_some(ev),
+                };
+                report(&args, &d, Some((bound, solves)), session)
+            }
+            Err(d) => {
+                let internal = d.code == "E0606" || d.code == "E0632";
+                session.report([d]);
+                internal.then(|| {
+                    session.flush();
+                    ExitCode::from(3)
+                })
+            }
+        };
+    }
     let decision = solver::decide(&net, &query, &mut opts, evidence);
     progress.clear();
     let decision = match decision {
@@ -124,10 +159,16 @@ pub fn run(args: Args, session: &mut Session) -> Option<ExitCode> {
             });
         }
     };
-    report(&args, &decision, session)
+    report(&args, &decision, None, session)
 }
 
-fn report(args: &Args, decision: &Decision, session: &mut Session) -> Option<ExitCode> {
+/// Prints the decision; `optimum` is the time-optimal bound and the number of games solved.
+fn report(
+    args: &Args,
+    decision: &Decision,
+    optimum: Option<(i64, usize)>,
+    session: &mut Session,
+) -> Option<ExitCode> {
     let peak = solver::game::memory_kib("VmHWM:");
     match decision {
         Decision::Unknown { limit, stats } => {
@@ -158,6 +199,9 @@ fn report(args: &Args, decision: &Decision, session: &mut Session) -> Option<Exi
             match args.format {
                 Format::Human => {
                     out!("{}", verdict.text());
+                    if let Some((t, n)) = optimum {
+                        out!("  worst-case time to the goal: {t} (time-optimal; {n} games solved)");
+                    }
                     print_stats(stats, peak);
                     if let (true, Some(ev)) = (args.explain, evidence) {
                         let head = match verdict {
@@ -178,6 +222,10 @@ fn report(args: &Args, decision: &Decision, session: &mut Session) -> Option<Exi
                         "seconds": stats.seconds,
                         "peak_memory_kib": peak,
                     });
+                    if let Some((t, n)) = optimum {
+                        v["time_bound"] = t.into();
+                        v["games_solved"] = n.into();
+                    }
                     if let Some(ev) = evidence {
                         v["evidence"] = serde_json::json!({"player": ev.player, "rules": ev.rules});
                         if let Some(p) = &args.strategy {

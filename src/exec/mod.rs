@@ -160,6 +160,18 @@ pub fn zone_controller<'n>(
     Ok((model, ctl))
 }
 
+impl<C: Controller + ?Sized> Controller for &mut C {
+    fn reset(&mut self) {
+        (**self).reset()
+    }
+    fn observe(&mut self, now: Tick, token: TokenId) -> Result<(), Diagnostic> {
+        (**self).observe(now, token)
+    }
+    fn decide(&mut self, now: Tick) -> Result<Step, Diagnostic> {
+        (**self).decide(now)
+    }
+}
+
 /// The executive: drives a [`Controller`] through a run, records its trace and
 /// checks every event against the plan's temporal network (a requirement broken
 /// under a checked controller is an internal error, E1003).

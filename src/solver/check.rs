@@ -14,7 +14,7 @@
 //! - `A[p W q]` / `A[] p`: the least set `L` from which nature can force a bad point
 //!   or a time-lock against the strategy; the initial state must not be in `L`.
 
-use super::game::{Game, Reacher, forcing};
+use super::game::{Game, Objective, Reacher, forcing};
 use super::order::StateGraph;
 use super::semantics::{Discrete, Move, System, join};
 use super::strategy::{Action, Strategy};
@@ -30,7 +30,8 @@ struct Node {
 }
 
 struct Loop<'a, 'n> {
-    game: &'a Game<'n>,
+    sys: &'a System<'n>,
+    obj: &'a Objective,
     strat: &'a Strategy,
     discs: Vec<(Discrete, Vec<Move>)>,
     /// Goal and bad (minus goal) of each discrete state.
@@ -42,8 +43,33 @@ struct Loop<'a, 'n> {
 
 /// Checks `strat` (the controller's) on the closed loop; an error is E0606.
 pub fn check_strategy(game: &Game, strat: &Strategy) -> Result<(), Diagnostic> {
+    let (ok, nodes, discs) = closed_loop(&game.sys, &game.obj, strat)?;
+    if ok {
+        Ok(())
+    } else {
+        Err(Diagnostic::error(
+            "E0606",
+            "internal error: the controller failed its closed-loop check and was not written",
+        )
+        .note(format!("closed loop: {nodes} symbolic states over {discs} discrete states"))
+        .help("this is a bug of tgac's solver; please report it with the network"))
+    }
+}
+
+/// Whether `strat` (the controller's) wins `obj` on the closed loop with `sys`.
+pub fn closed_loop_wins(sys: &System, obj: &Objective, strat: &Strategy) -> Result<bool, Diagnostic> {
+    closed_loop(sys, obj, strat).map(|(ok, _, _)| ok)
+}
+
+/// The verdict on the closed loop, with its numbers of symbolic and discrete states.
+fn closed_loop(
+    sys: &System,
+    obj: &Objective,
+    strat: &Strategy,
+) -> Result<(bool, usize, usize), Diagnostic> {
     let mut lp = Loop {
-        game,
+        sys,
+        obj,
         strat,
         discs: Vec::new(),
         props: Vec::new(),
@@ -52,40 +78,27 @@ pub fn check_strategy(game: &Game, strat: &Strategy) -> Result<(), Diagnostic> {
         by_disc: Vec::new(),
     };
     lp.explore()?;
-    let ok = match game.obj.reacher {
+    let ok = match obj.reacher {
         Reacher::Controller => lp.reach_fixpoint(),
         Reacher::Nature => !lp.nature_fixpoint(),
     };
-    if ok {
-        Ok(())
-    } else {
-        Err(Diagnostic::error(
-            "E0606",
-            "internal error: the controller failed its closed-loop check and was not written",
-        )
-        .note(format!(
-            "closed loop: {} symbolic states over {} discrete states",
-            lp.nodes.len(),
-            lp.discs.len()
-        ))
-        .help("this is a bug of tgac's solver; please report it with the network"))
-    }
+    Ok((ok, lp.nodes.len(), lp.discs.len()))
 }
 
 impl Loop<'_, '_> {
     fn sys(&self) -> &System<'_> {
-        &self.game.sys
+        self.sys
     }
 
     fn intern(&mut self, d: Discrete) -> Result<usize, Diagnostic> {
         if let Some(&i) = self.index.get(&d) {
             return Ok(i);
         }
-        let moves = self.game.sys.moves(&d)?;
+        let moves = self.sys.moves(&d)?;
         let err =
             |m: String| Diagnostic::error("E0602", format!("run-time error in the query: {m}"));
-        let goal = self.game.sys.prop(&self.game.obj.goal, &d).map_err(err)?;
-        let bad = self.game.sys.prop(&self.game.obj.bad, &d).map_err(err)?.subtract(&goal);
+        let goal = self.sys.prop(&self.obj.goal, &d).map_err(err)?;
+        let bad = self.sys.prop(&self.obj.bad, &d).map_err(err)?.subtract(&goal);
         self.props.push((goal, bad));
         self.discs.push((d.clone(), moves));
         self.by_disc.push(Vec::new());
@@ -115,8 +128,8 @@ impl Loop<'_, '_> {
     }
 
     fn explore(&mut self) -> Result<(), Diagnostic> {
-        let d0 = self.game.sys.initial();
-        let z0 = self.game.sys.initial_zone(&d0)?;
+        let d0 = self.sys.initial();
+        let z0 = self.sys.initial_zone(&d0)?;
         let d0 = self.intern(d0)?;
         self.push(d0, z0);
         let mut next = 0;
@@ -153,7 +166,7 @@ impl Loop<'_, '_> {
             let mut any = false;
             let mut posts = Vec::new();
             for z in from.zones() {
-                if let Some(z2) = self.game.sys.post(&m, z) {
+                if let Some(z2) = self.sys.post(&m, z) {
                     any = true;
                     posts.push(z2);
                 }

@@ -9,6 +9,7 @@
 
 pub mod check;
 pub mod game;
+pub mod optimal;
 pub mod order;
 pub mod print;
 pub mod semantics;
@@ -153,5 +154,29 @@ all of its successors, which is exact only when no discrete state can come back 
 from plans never come back: every move ends a token or breaks a requirement). This network has a \
 cycle of discrete states through the one named. Use `--algorithm on-the-fly`, or `auto`, which \
 picks the backward algorithm only for acyclic graphs.",
+    },
+    CodeInfo {
+        code: "E0630",
+        title: "the time objective needs a reachability objective",
+        explanation: "`tgac solve --objective time` minimises the worst-case time to reach the goal \
+(UPPAAL-TIGA's `control_t*`), which exists only for reachability objectives: `control: A<> q` and \
+`control: A[ p U q ]`. Safety objectives (`A[] p`, `A[ p W q ]`) are won by staying safe forever; \
+they have no time to minimise. Solve them without `--objective time`.",
+    },
+    CodeInfo {
+        code: "E0631",
+        title: "no bound on the time to the goal",
+        explanation: "The controller wins the reachability game, but no strategy guarantees the goal \
+within 536,870,911 time units (the largest constant zones hold): the worst-case time is unbounded or \
+beyond that range. This happens when a loop lets plays last as long as nature likes while the \
+controller still wins in the end.",
+    },
+    CodeInfo {
+        code: "E0632",
+        title: "internal error: the time-optimal bound is not the worst play's",
+        explanation: "The time-optimal strategy of bound T is checked twice in closed loop: every \
+play reaches the goal by T, and not every play reaches it by T-1 (so the bound claimed is what the \
+worst play takes). The second check failed: the bisection stopped above the optimum, a bug of \
+tgac's solver. The exit status is 3.",
     },
 ];
