@@ -940,7 +940,7 @@ fn two_ways(nat: i64, ctl: i64) -> (Network, Query) {
 
 fn optimum(net: &Network, q: &Query) -> (i64, solver::Rendered) {
     use tgac::solver::optimal::{TimeOutcome, time_optimal};
-    match time_optimal(net, q, &mut Options::default()).expect("solves") {
+    match time_optimal(net, q, None, &mut Options::default()).expect("solves") {
         TimeOutcome::Optimal { bound, evidence, .. } => (bound, evidence),
         TimeOutcome::Plain(_) => panic!("not won"),
     }
@@ -982,7 +982,7 @@ fn time_optimum_is_the_worst_closed_loop_play() {
         let (t, ev) = optimum(&net, &q);
         assert_eq!(t, nat.min(ctl));
         for (bound, wins) in [(t, true), (t - 1, false)] {
-            let (n, qt) = with_time(&net, &q, bound).unwrap();
+            let (n, qt) = with_time(&net, &q, None, bound).unwrap();
             let obj = Objective::of(&qt);
             let sys = System::new(&n, &[&obj.goal, &obj.bad]).unwrap();
             assert_eq!(closed_loop_wins(&sys, &obj, &ev.strategy).unwrap(), wins, "{nat} {ctl} {bound}");
@@ -995,7 +995,7 @@ fn time_optimum_is_the_worst_closed_loop_play() {
 fn time_objective_needs_reachability() {
     let o = one();
     let q = Query::Safety { safe: not(at(o.a, o.bad)) };
-    let r = tgac::solver::optimal::time_optimal(&o.b.build(), &q, &mut Options::default());
+    let r = tgac::solver::optimal::time_optimal(&o.b.build(), &q, None, &mut Options::default());
     assert_eq!(r.err().map(|d| d.code), Some("E0630".into()));
 }
 
@@ -1012,12 +1012,12 @@ fn time_bounds_out_of_range_or_loose() {
     o.b.edge(o.a, o.l0, mid).when(o.x, Rel::Ge, 300_000_000).reset(o.x);
     o.b.edge(o.a, mid, o.goal).when(o.x, Rel::Ge, 300_000_000);
     let q = Query::Reach { goal: at(o.a, o.goal) };
-    let r = tgac::solver::optimal::time_optimal(&o.b.build(), &q, &mut Options::default());
+    let r = tgac::solver::optimal::time_optimal(&o.b.build(), &q, None, &mut Options::default());
     assert_eq!(r.err().map(|d| d.code), Some("E0631".into()));
     let (net, q) = two_ways(5, 3);
     let (t, ev) = optimum(&net, &q);
-    let (n, _) = with_time(&net, &q, t + 1).unwrap();
-    let err = check_tight(&n, &q, t + 1, &ev.strategy).unwrap_err();
+    let (n, _) = with_time(&net, &q, None, t + 1).unwrap();
+    let err = check_tight(&n, &q, None, t + 1, &ev.strategy).unwrap_err();
     assert_eq!(err.code, "E0632");
-    assert!(check_tight(&n, &q, t, &ev.strategy).is_ok());
+    assert!(check_tight(&n, &q, None, t, &ev.strategy).is_ok());
 }

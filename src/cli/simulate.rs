@@ -11,6 +11,7 @@ use super::solve::{AlgorithmArg, default_memory};
 use crate::diagnostic::Diagnostic;
 use crate::exec::simulate::{self, NatureMode, Report, SimOptions};
 use crate::exec::{PlanModel, Who};
+use crate::solver::optimal::TimeOutcome;
 use crate::solver::{self, Decision, Options, Verdict};
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -36,6 +37,9 @@ pub struct Args {
     /// Output: per run the completion time and trace, then the summary.
     #[arg(long, value_enum, default_value_t = super::solve::Format::Human)]
     pub format: super::solve::Format,
+    /// `control`: run the controller `solve` finds; `time`: run the time-optimal one.
+    #[arg(long, value_enum, default_value_t = super::solve::ObjectiveArg::Control)]
+    pub objective: super::solve::ObjectiveArg,
     /// Print each run's trace (human format; JSON always has them).
     #[arg(long)]
     pub trace: bool,
@@ -84,6 +88,7 @@ pub fn run(args: Args, session: &mut Session) -> Option<ExitCode> {
         session.report([Diagnostic::error("E0605", "the network has no query")]);
         return None;
     };
+    let mut optimal = None;
     let mut opts = Options {
         max_states: args.max_states,
         timeout: args.timeout.map(Duration::from_secs_f64),
@@ -91,7 +96,25 @@ pub fn run(args: Args, session: &mut Session) -> Option<ExitCode> {
         algorithm: AlgorithmArg::Auto.algorithm(),
         progress: None,
     };
-    let strategy = match solver::decide(&net, &query, &mut opts, true) {
+    let decision = match args.objective {
+        super::solve::ObjectiveArg::Control => solver::decide(&net, &query, &mut opts, true),
+        super::solve::ObjectiveArg::Time => {
+            let target = crate::exec::makespan_target(&net, &p.plan).ok();
+            match solver::optimal::time_optimal(&net, &query, target.as_ref(), &mut opts) {
+                Ok(TimeOutcome::Plain(d)) => Ok(d),
+                Ok(TimeOutcome::Optimal { bound, net: n, query: q, evidence, .. }) => {
+                    optimal = Some((bound, n, q));
+                    Ok(Decision::Decided {
+                        verdict: Verdict::Controllable,
+                        stats: Default::default(),
+                        evidence: Some(evidence),
+                    })
+                }
+                Err(d) => Err(d),
+            }
+        }
+    };
+    let strategy = match decision {
         Err(d) => return internal(session, d),
         Ok(Decision::Unknown { limit, .. }) => {
             session.report([Diagnostic::error(
@@ -117,8 +140,12 @@ pub fn run(args: Args, session: &mut Session) -> Option<ExitCode> {
         }
         Ok(Decision::Decided { evidence, .. }) => evidence?.strategy,
     };
+    let (net, query, bound) = match &optimal {
+        Some((b, n, q)) => (n, q, Some(*b)),
+        None => (&net, &query, None),
+    };
     let (model, ctl) =
-        match crate::exec::zone_controller(&net, &query, strategy, &p.plan, domain, args.resolution) {
+        match crate::exec::zone_controller(net, query, strategy, &p.plan, domain, args.resolution) {
             Ok(x) => x,
             Err(d) if d.code == "E1002" => {
                 session.report([d]);
@@ -129,7 +156,7 @@ pub fn run(args: Args, session: &mut Session) -> Option<ExitCode> {
     let sim = SimOptions { runs: args.runs, seed: args.seed, nature: args.nature.mode() };
     match simulate::simulate(ctl, &model, &sim) {
         Ok(report) => {
-            print_report(&args, &model, &report);
+            print_report(&args, &model, &report, bound);
             None
         }
         Err(d) => internal(session, d),
@@ -153,7 +180,8 @@ macro_rules! out {
     }};
 }
 
-fn print_report(args: &Args, model: &PlanModel, report: &Report) {
+/// Prints the runs; `bound` is the time-optimal controller's worst-case time to the goal.
+fn print_report(args: &Args, model: &PlanModel, report: &Report, bound: Option<i64>) {
     let trace_json = |r: &simulate::Run| -> Vec<serde_json::Value> {
         r.trace
             .iter()
@@ -172,7 +200,8 @@ fn print_report(args: &Args, model: &PlanModel, report: &Report) {
             out!(
                 "{}",
                 serde_json::json!({"nature": args.nature.mode(), "seed": args.seed,
-                    "resolution": args.resolution, "runs": runs, "summary": report.summary})
+                    "resolution": args.resolution, "time_bound": bound, "runs": runs,
+                    "summary": report.summary})
             );
         }
         super::solve::Format::Human => {
@@ -189,6 +218,9 @@ fn print_report(args: &Args, model: &PlanModel, report: &Report) {
                         .collect();
                     out!("  {}", events.join(", "));
                 }
+            }
+            if let Some(b) = bound {
+                out!("time-optimal controller: worst-case time to the goal {b}");
             }
             let s = &report.summary;
             out!(

@@ -100,7 +100,8 @@ macro_rules! out {
 
 /// Runs the command; `Some(code)` overrides the session's exit code.
 pub fn run(args: Args, session: &mut Session) -> Option<ExitCode> {
-    let net = load_network(&args.files, &args.lowering.options(), session)?;
+    let time = args.objective == ObjectiveArg::Time;
+    let (net, target) = load_network_for(&args.files, &args.lowering.options(), time, session)?;
     let query = match pick_query(&net, args.query) {
         Ok(q) => q.clone(),
         Err(d) => {
@@ -124,7 +125,7 @@ pub fn run(args: Args, session: &mut Session) -> Option<ExitCode> {
         },
     };
     if args.objective == ObjectiveArg::Time {
-        let outcome = solver::optimal::time_optimal(&net, &query, &mut opts);
+        let outcome = solver::optimal::time_optimal(&net, &query, target.as_ref(), &mut opts);
         progress.clear();
         return match outcome {
             Ok(solver::optimal::TimeOutcome::Plain(d)) => report(&args, &d, None, session),
@@ -260,6 +261,17 @@ pub fn load_network(
     lowering: &crate::ta::lower::Options,
     session: &mut Session,
 ) -> Option<Network> {
+    load_network_for(files, lowering, false, session).map(|(n, _)| n)
+}
+
+/// [`load_network`], with the plan's makespan target ([`crate::exec::makespan_target`])
+/// when `target` and the network was lowered from a plan.
+fn load_network_for(
+    files: &[PathBuf],
+    lowering: &crate::ta::lower::Options,
+    target: bool,
+    session: &mut Session,
+) -> Option<(Network, Option<crate::ta::Prop>)> {
     if !(1..=2).contains(&files.len()) {
         session.report([unsupported()]);
         return None;
@@ -269,10 +281,15 @@ pub fn load_network(
         return None;
     }
     match (loaded.networks.as_slice(), files.len()) {
-        ([], _) => super::build::lower_loaded(session, &loaded, lowering).map(|(net, _)| net),
+        ([], _) => {
+            let (net, p) = super::build::lower_loaded(session, &loaded, lowering)?;
+            let t = target.then(|| crate::exec::makespan_target(&net, &p.plan).ok()).flatten();
+            Some((net, t))
+        }
         ([net], 1) => crate::export::json::read_json(&session.sources.get(*net).text)
             .map_err(|d| session.report([d]))
-            .ok(),
+            .ok()
+            .map(|n| (n, None)),
         _ => {
             session.report([unsupported()]);
             None

@@ -76,6 +76,8 @@ pub struct TokenInfo {
     pub next: Option<TokenId>,
     /// The last token of its timeline (it lasts to the horizon).
     pub last: bool,
+    /// On an observed timeline.
+    pub external: bool,
     pub controllable: bool,
     /// Nature's duration bounds (time units) for nature's tokens.
     pub contingent: Interval,
@@ -122,6 +124,7 @@ impl PlanModel {
                     timeline: i,
                     next: (k + 1 < tl.tokens.len()).then(|| g + 1),
                     last: k + 1 == tl.tokens.len(),
+                    external: tl.external,
                     controllable: controllable.get(g).copied().unwrap_or(true),
                     contingent,
                     observed_end,
@@ -135,6 +138,55 @@ impl PlanModel {
     pub fn units(&self, t: Tick) -> f64 {
         t as f64 / self.ticks_per_unit as f64
     }
+}
+
+/// The plan's makespan as a target for the time objective
+/// ([`crate::solver::optimal`]): every planned timeline in its last token (or past
+/// it), i.e. the locations that the end of its second-to-last token leads to, and
+/// every location after them. `None` when some token has no edge (E1002).
+pub fn makespan_target(net: &crate::ta::Network, plan: &Plan) -> Result<crate::ta::Prop, Diagnostic> {
+    use crate::ta::Prop;
+    let edges = zone::token_edges(net, plan)?;
+    let mut conj = Vec::new();
+    for (a, aut) in net.automata.iter().enumerate() {
+        let mut seen = vec![false; aut.locations.len()];
+        let mut stack = Vec::new();
+        for (e, edge) in aut.edges.iter().enumerate() {
+            let Some(g) = edges[a][e] else { continue };
+            let (tl, k) = locate(plan, g);
+            let timeline = &plan.timelines[tl];
+            if !timeline.external && k + 2 == timeline.tokens.len() && !seen[edge.target] {
+                seen[edge.target] = true;
+                stack.push(edge.target);
+            }
+        }
+        if stack.is_empty() {
+            continue;
+        }
+        while let Some(l) = stack.pop() {
+            for e in aut.edges.iter().filter(|e| e.source == l) {
+                if !seen[e.target] {
+                    seen[e.target] = true;
+                    stack.push(e.target);
+                }
+            }
+        }
+        let locs = (0..seen.len()).filter(|&l| seen[l]).map(|l| Prop::At(a, l)).collect();
+        conj.push(Prop::Or(locs));
+    }
+    Ok(Prop::And(conj))
+}
+
+/// Timeline and position of a token.
+fn locate(plan: &Plan, g: TokenId) -> (usize, usize) {
+    let mut k = g;
+    for (i, tl) in plan.timelines.iter().enumerate() {
+        if k < tl.tokens.len() {
+            return (i, k);
+        }
+        k -= tl.tokens.len();
+    }
+    (plan.timelines.len(), 0)
 }
 
 /// The zone controller of `strategy` (a checked strategy of `query` on `net`, the

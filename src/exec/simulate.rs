@@ -10,8 +10,9 @@
 //! moves to `c`. A run ends when the controller says the plan is executed.
 //!
 //! The completion time of a run is the end of its last token that is not the last
-//! of its timeline (the last tokens last to the horizon): when the plan's
-//! activities are over, as in the paper's Table 5.
+//! of its planned timeline (the last tokens last to the horizon; observed
+//! timelines are not the plan's activities): when the plan's activities are over,
+//! as in the paper's Table 5.
 
 use super::{Controller, Event, Executive, Next, PlanModel, Tick, TokenId};
 use crate::diagnostic::Diagnostic;
@@ -210,7 +211,7 @@ fn run<C: Controller>(
 
 fn finish<C: Controller>(ex: &Executive<C>, model: &PlanModel) -> Run {
     let completion = (0..model.tokens.len())
-        .filter(|&t| !model.tokens[t].last)
+        .filter(|&t| !model.tokens[t].last && !model.tokens[t].external)
         .filter_map(|t| ex.end_of(t))
         .max()
         .unwrap_or(0);

@@ -249,8 +249,19 @@ impl<'n> ZoneController<'n> {
             }
             let mut cs = mv.guard.clone();
             cs.extend_from_slice(&info.inv);
-            let Some((lo, _)) = window(&cs, &self.v, self.scale) else { continue };
-            if horizon.is_none_or(|h| lo <= h) {
+            let Some(enabled) = window(&cs, &self.v, self.scale) else { continue };
+            let Some(enabled) = meet(enabled, (0, horizon)) else { continue };
+            // Where, after the delay and the move's resets, the target is bad.
+            let mut w = self.v.clone();
+            for &(x, val) in &mv.resets {
+                w[x] = val as i64 * self.scale;
+            }
+            let moves = |i: usize| i != 0 && !mv.resets.iter().any(|&(x, _)| x == i);
+            let bad = info.bad_after[m].zones().iter().find_map(|z| {
+                let win = window_moving(&dbm_constraints(z), &w, moves, self.scale)?;
+                meet(win, enabled)
+            });
+            if let Some((lo, _)) = bad {
                 let what = super::super::solver::print::transition_text(self.sys.net, &mv.parts);
                 return Err(self.violation(format!(
                     "nature can take {what} at {}",
@@ -412,41 +423,65 @@ fn fed_contains(f: &Federation, v: &[i64], scale: i64) -> bool {
 /// The delays `d >= 0` (ticks) with `v + d` satisfying every constraint:
 /// `(first, last)` with `last = None` when unbounded; `None` when there is none.
 fn window(cs: &[Constraint], v: &[i64], scale: i64) -> Option<(i64, Option<i64>)> {
+    window_moving(cs, v, |i| i != 0, scale)
+}
+
+/// [`window`] where only the clocks that `moves` says advance with the delay (the
+/// others stay, as clocks reset by a move taken after the delay do).
+fn window_moving(
+    cs: &[Constraint],
+    v: &[i64],
+    moves: impl Fn(usize) -> bool,
+    scale: i64,
+) -> Option<(i64, Option<i64>)> {
     let (mut lo, mut hi) = (0i64, None::<i64>);
     for &(i, j, b) in cs {
-        if b.is_inf() {
+        if b.is_inf() || i == j {
             continue;
         }
         let c = b.constant() as i64 * scale;
         let strict = b.is_strict() as i64;
-        match (i, j) {
-            (0, 0) => {}
-            (i, 0) => {
-                let h = c - v[i] - strict;
-                hi = Some(hi.map_or(h, |x: i64| x.min(h)));
-            }
-            (0, j) => lo = lo.max(-c - v[j] + strict),
-            (i, j) => {
+        // v_i - v_j + (m_i - m_j) d ≺ c
+        match moves(i) as i64 - moves(j) as i64 {
+            0 => {
                 if !admits(b, v[i] - v[j], scale) {
                     return None;
                 }
             }
+            1 => {
+                let h = c - (v[i] - v[j]) - strict;
+                hi = Some(hi.map_or(h, |x: i64| x.min(h)));
+            }
+            _ => lo = lo.max((v[i] - v[j]) - c + strict),
         }
     }
     if hi.is_some_and(|h| h < lo) { None } else { Some((lo, hi)) }
+}
+
+/// The intersection of two windows.
+fn meet(a: (i64, Option<i64>), b: (i64, Option<i64>)) -> Option<(i64, Option<i64>)> {
+    let lo = a.0.max(b.0);
+    let hi = match (a.1, b.1) {
+        (Some(x), Some(y)) => Some(x.min(y)),
+        (x, None) | (None, x) => x,
+    };
+    if hi.is_some_and(|h| h < lo) { None } else { Some((lo, hi)) }
+}
+
+fn dbm_constraints(z: &Dbm) -> Vec<Constraint> {
+    let n = z.dim();
+    (0..n)
+        .flat_map(|i| (0..n).map(move |j| (i, j)))
+        .filter(|&(i, j)| i != j)
+        .map(|(i, j)| (i, j, z.get(i, j)))
+        .collect()
 }
 
 fn dbm_window(z: &Dbm, v: &[i64], scale: i64) -> Option<(i64, Option<i64>)> {
     if z.is_empty() {
         return None;
     }
-    let n = z.dim();
-    let cs: Vec<Constraint> = (0..n)
-        .flat_map(|i| (0..n).map(move |j| (i, j)))
-        .filter(|&(i, j)| i != j)
-        .map(|(i, j)| (i, j, z.get(i, j)))
-        .collect();
-    window(&cs, v, scale)
+    window(&dbm_constraints(z), v, scale)
 }
 
 #[cfg(test)]
@@ -465,5 +500,11 @@ mod tests {
         assert!(!holds(&cs, &[0, 20], 10));
         // `x < 0` can never hold.
         assert_eq!(window(&[(1, 0, Bound::lt(0))], &v, 10), None);
+        // Clock 1 reset (stays at 0), clock 2 at 0.5 advancing: `x2 - x1 >= 1` from
+        // 5 ticks on; `x1 <= 0` always.
+        let cs = [(0, 2, Bound::le(-1)), (1, 0, Bound::le(0))];
+        assert_eq!(window_moving(&cs, &[0, 0, 5], |i| i == 2, 10), Some((5, None)));
+        assert_eq!(meet((5, None), (0, Some(3))), None);
+        assert_eq!(meet((5, Some(9)), (0, Some(7))), Some((5, Some(7))));
     }
 }

@@ -3,11 +3,13 @@
 //! can force the goal whatever nature does, and a strategy that does.
 //!
 //! The network gets one more clock `t`, never reset (the time since the start),
-//! and the goal becomes `q ∧ t ≤ T`. Winning is monotone in `T`, so the least
+//! and the objective becomes `A[ (p ∧ (target ∨ t ≤ T)) U q ]`: the goal `q` is
+//! still to be reached, and the `target` (the goal itself by default; for a plan,
+//! every timeline in its last token) by time `T`. Winning is monotone in `T`, so the least
 //! winning `T` is found by doubling from the largest constant of the network, then
 //! by bisection. The strategy of that game is checked in closed loop like every
 //! strategy (which proves the bound: no play of the closed loop reaches the goal
-//! later than `T`), and the same strategy is checked against the goal `q ∧ t ≤ T-1`,
+//! later than `T`), and the same strategy is checked against the bound `T-1`,
 //! which it must fail (so some play of the closed loop takes `T` exactly: the bound
 //! claimed is the worst play's, not a loose one). `T` is an integer: where the
 //! optimum is only approached (a strict bound such as `x > 2`), `T` is the least
@@ -41,9 +43,16 @@ fn fresh_clock_name(net: &Network) -> String {
         .expect("an unused name")
 }
 
-/// `net` with the clock `t` and the query `goal ∧ t ≤ bound` (`None`: the
-/// network with the clock alone).
-pub fn with_time(net: &Network, query: &Query, bound: i64) -> Result<(Network, Query), Diagnostic> {
+/// `net` with the clock `t` and the objective "reach the goal, and `target` by
+/// `t <= bound`" (`target` defaults to the goal): `A[ (p ∧ (target ∨ t <= bound)) U q ]`.
+/// A plan's target is the start of the last token of every timeline (the end of
+/// its activities): the whole plan is still executed, its makespan bounded.
+pub fn with_time(
+    net: &Network,
+    query: &Query,
+    target: Option<&Prop>,
+    bound: i64,
+) -> Result<(Network, Query), Diagnostic> {
     let mut out = net.clone();
     let clock = out.clocks.len();
     out.clocks.push(Clock {
@@ -51,13 +60,14 @@ pub fn with_time(net: &Network, query: &Query, bound: i64) -> Result<(Network, Q
         origin: Origin::generated("the time since the start (time-optimal objective)"),
     });
     let within = Prop::Clock(ClockAtom { clock, minus: None, rel: Rel::Le, constant: bound });
-    let q = match query {
-        Query::Reach { goal } => Query::Reach { goal: Prop::And(vec![goal.clone(), within]) },
-        Query::Until { safe, goal } => {
-            Query::Until { safe: safe.clone(), goal: Prop::And(vec![goal.clone(), within]) }
-        }
+    let (safe, goal) = match query {
+        Query::Reach { goal } => (Prop::True, goal),
+        Query::Until { safe, goal } => (safe.clone(), goal),
         _ => return Err(not_reachability()),
     };
+    let target = target.unwrap_or(goal).clone();
+    let safe = Prop::And(vec![safe, Prop::Or(vec![target, within])]);
+    let q = Query::Until { safe, goal: goal.clone() };
     out.queries = vec![q.clone()];
     Ok((out, q))
 }
@@ -70,10 +80,12 @@ fn not_reachability() -> Diagnostic {
     .help("safety objectives (`A[] p`, `A[ p W q ]`) have no time to minimise")
 }
 
-/// Solves `query` on `net` for the least worst-case time to its goal.
+/// Solves `query` on `net` for the least worst-case time to `target` (the goal
+/// when `None`), the goal still being reached.
 pub fn time_optimal(
     net: &Network,
     query: &Query,
+    target: Option<&Prop>,
     opts: &mut super::Options,
 ) -> Result<TimeOutcome, Diagnostic> {
     if !matches!(query, Query::Reach { .. } | Query::Until { .. }) {
@@ -86,7 +98,7 @@ pub fn time_optimal(
     let mut solves = 1;
     let mut wins = |bound: i64, opts: &mut super::Options| -> Result<Option<bool>, Diagnostic> {
         solves += 1;
-        let (n, q) = with_time(net, query, bound)?;
+        let (n, q) = with_time(net, query, target, bound)?;
         Ok(match super::decide(&n, &q, opts, false)? {
             Decision::Decided { verdict, .. } => Some(verdict == super::Verdict::Controllable),
             Decision::Unknown { .. } => None,
@@ -120,12 +132,12 @@ pub fn time_optimal(
             Some(false) => lo = mid,
         }
     }
-    let (n, q) = with_time(net, query, hi)?;
+    let (n, q) = with_time(net, query, target, hi)?;
     let Decision::Decided { evidence: Some(evidence), stats, .. } = super::decide(&n, &q, opts, true)?
     else {
         return unknown(opts);
     };
-    check_tight(&n, query, hi, &evidence.strategy)?;
+    check_tight(&n, query, target, hi, &evidence.strategy)?;
     Ok(TimeOutcome::Optimal { bound: hi, net: n, query: q, evidence, stats, solves: solves + 1 })
 }
 
@@ -135,13 +147,14 @@ pub fn time_optimal(
 pub fn check_tight(
     n: &Network,
     query: &Query,
+    target: Option<&Prop>,
     bound: i64,
     strat: &super::strategy::Strategy,
 ) -> Result<(), Diagnostic> {
     if bound == 0 {
         return Ok(());
     }
-    let (_, tighter) = with_time(&strip_clock(n), query, bound - 1)?;
+    let (_, tighter) = with_time(&strip_clock(n), query, target, bound - 1)?;
     let obj = Objective::of(&tighter);
     let sys = System::new(n, &[&obj.goal, &obj.bad])?;
     if check::closed_loop_wins(&sys, &obj, strat)? {
