@@ -268,3 +268,78 @@ fn simulate_command() {
     assert_eq!(out.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&out.stderr).contains("E1006"));
 }
+
+/// The time-optimal controller of `early.plan` (b at or after c, last tokens free):
+/// its worst-case makespan is 3 (nature's latest c), and in every run it ends b and
+/// both last tokens at the instant nature ends c; against the latest nature the
+/// run takes exactly the bound.
+#[test]
+fn time_optimal_plan_ends_tokens_as_early_as_nature_allows() {
+    use tgac::solver::optimal::{TimeOutcome, time_optimal};
+    let (d, p) = stnu("early");
+    let net = network(&d, &p);
+    let target = exec::makespan_target(&net, &p).unwrap();
+    let outcome = time_optimal(&net, &net.queries[0], Some(&target), &mut Options::default());
+    let Ok(TimeOutcome::Optimal { bound, net: n, query: q, evidence, .. }) = outcome else {
+        panic!("no optimum")
+    };
+    assert_eq!(bound, 3);
+    for nature in MODES {
+        let (model, ctl) =
+            exec::zone_controller(&n, &q, evidence.strategy.clone(), &p, Some(&d), 10).unwrap();
+        let opts = SimOptions { runs: 10, seed: 5, nature };
+        let report = simulate::simulate(ctl, &model, &opts).unwrap();
+        for r in &report.runs {
+            let c = r.trace.iter().find(|e| e.token == 0).unwrap().time;
+            assert!(r.trace.iter().all(|e| e.time == c), "{nature:?} {:?}", r.trace);
+            assert!(r.completion <= bound as f64);
+        }
+        if nature == NatureMode::Latest {
+            assert_eq!(report.summary.max, bound as f64);
+        }
+    }
+    // The plain plan `dc`: b must come by 2 and c by 3, so its makespan bound is 3 too.
+    let (d, p) = stnu("dc");
+    let net = network(&d, &p);
+    let target = exec::makespan_target(&net, &p).unwrap();
+    let outcome = time_optimal(&net, &net.queries[0], Some(&target), &mut Options::default());
+    assert!(matches!(outcome, Ok(TimeOutcome::Optimal { bound: 3, .. })));
+}
+
+/// `solve --objective time` reports the bound; `build --objective time` writes the
+/// query as `control_t*:` in the .q and in the XML.
+#[test]
+fn time_objective_commands() {
+    let dir = "examples/stnu/";
+    let out = tgac(&[
+        "solve",
+        &format!("{dir}stnu.ddl"),
+        &format!("{dir}early.plan"),
+        "--objective",
+        "time",
+        "--format",
+        "json",
+    ]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["verdict"], "controllable");
+    assert_eq!(v["time_bound"], 3);
+    let tmp = std::env::temp_dir().join(format!("tgac-time-{}", std::process::id()));
+    let out = tgac(&[
+        "build",
+        &format!("{dir}stnu.ddl"),
+        &format!("{dir}dc.plan"),
+        "--objective",
+        "time",
+        "--emit",
+        "xml,q",
+        "-o",
+        tmp.to_str().unwrap(),
+    ]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let q = std::fs::read_to_string(tmp.join("dc.q")).unwrap();
+    assert!(q.starts_with("control_t*: A[ Observer.OK U "), "{q}");
+    let xml = std::fs::read_to_string(tmp.join("dc.xml")).unwrap();
+    assert!(xml.contains("<formula>control_t*: A[ Observer.OK U "), "{xml}");
+    std::fs::remove_dir_all(&tmp).unwrap();
+}

@@ -5,6 +5,7 @@
 use super::Session;
 use crate::diagnostic::Diagnostic;
 use crate::export::Format;
+use crate::ta::Query;
 use crate::ta::lower::{self, Encoding, Options};
 use std::path::{Path, PathBuf};
 
@@ -33,6 +34,10 @@ pub struct Args {
     /// Print one line of sizes: locations, edges, clocks, variables, bytes of the XML.
     #[arg(long)]
     pub stats: bool,
+    /// `time` writes the queries as UPPAAL-TIGA's time-optimal `control_t*:` (in
+    /// the .q and the XML).
+    #[arg(long, value_enum, default_value_t = super::solve::ObjectiveArg::Control)]
+    pub objective: super::solve::ObjectiveArg,
 }
 
 /// How a plan is lowered (shared by `build` and `solve`).
@@ -91,17 +96,33 @@ pub fn run(args: Args, session: &mut Session) {
         )]);
         return;
     }
+    let time = args.objective == super::solve::ObjectiveArg::Time;
+    if time && net.queries.iter().any(|q| !matches!(q, Query::Reach { .. } | Query::Until { .. })) {
+        session.report([crate::solver::optimal::not_reachability()]);
+        return;
+    }
     let plan_path = args.files.last().expect("clap requires a plan");
     let name = output_name(&plan.plan.name, plan_path);
     for f in &formats {
         let path = args.output.join(format!("{name}.{}", f.extension()));
-        if let Err(d) = super::io::write_atomic(&path, f.write(&net).as_bytes(), &args.files) {
+        let mut text = f.write(&net);
+        if time && matches!(f, Format::Q | Format::Xml) {
+            text = time_optimal_queries(&text);
+        }
+        if let Err(d) = super::io::write_atomic(&path, text.as_bytes(), &args.files) {
             session.report([d]);
         }
     }
     if args.stats {
         println!("{}", stats_line(&net));
     }
+}
+
+/// The control queries of a .q or XML text as UPPAAL-TIGA's time-optimal ones:
+/// `control: A[ p U q ]` becomes `control_t*: A[ p U q ]` (its grammar's
+/// `TimeEfficientGameSpecifier` without limits).
+fn time_optimal_queries(text: &str) -> String {
+    text.replace("control: A", "control_t*: A")
 }
 
 /// `NAME` of the outputs: the plan's name (the network's), else the plan file's stem.

@@ -72,7 +72,8 @@ pub fn with_time(
     Ok((out, q))
 }
 
-fn not_reachability() -> Diagnostic {
+/// E0630: the objective is not a reachability one.
+pub fn not_reachability() -> Diagnostic {
     Diagnostic::error(
         "E0630",
         "`--objective time` needs a reachability objective (`control: A<> q` or `control: A[ p U q ]`)",
