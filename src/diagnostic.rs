@@ -172,6 +172,7 @@ pub fn registry() -> impl Iterator<Item = &'static CodeInfo> {
         crate::ta::CODES,
         crate::solver::CODES,
         crate::exec::CODES,
+        crate::picture::CODES,
     ]
     .into_iter()
     .flatten()

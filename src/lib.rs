@@ -13,6 +13,7 @@ pub mod diagnostic;
 pub mod exec;
 pub mod export;
 pub mod ir;
+pub mod picture;
 pub mod plan;
 pub mod sema;
 pub mod solver;

@@ -343,3 +343,30 @@ fn time_objective_commands() {
     assert!(xml.contains("<formula>control_t*: A[ Observer.OK U "), "{xml}");
     std::fs::remove_dir_all(&tmp).unwrap();
 }
+
+/// `--gantt` on check, solve and simulate writes an SVG with a row per timeline
+/// (and, for simulate, the runs' ends); a network file has no plan to draw (W1001).
+#[test]
+fn gantt_charts() {
+    let tmp = std::env::temp_dir().join(format!("tgac-gantt-{}", std::process::id()));
+    std::fs::create_dir_all(&tmp).unwrap();
+    let (ddl, plan) = ("examples/stnu/stnu.ddl", "examples/stnu/dc.plan");
+    for cmd in ["check", "solve", "simulate"] {
+        let svg = tmp.join(format!("{cmd}.svg"));
+        let out = tgac(&[cmd, ddl, plan, "--gantt", svg.to_str().unwrap(), "--gantt-relations"]);
+        assert!(out.status.success(), "{cmd}: {}", String::from_utf8_lossy(&out.stderr));
+        let text = std::fs::read_to_string(&svg).unwrap();
+        assert!(text.starts_with("<svg") && text.contains("Work.work") && text.contains("Exec.exec"));
+        assert!(text.contains("c (u)"), "nature's token marked");
+        let runs = text.contains("with 20 runs");
+        assert_eq!(runs, cmd == "simulate", "{cmd}");
+    }
+    let net = tmp.join("net");
+    assert!(tgac(&["build", ddl, plan, "--emit", "json", "-o", net.to_str().unwrap()]).status.success());
+    let svg = tmp.join("net.svg");
+    let out = tgac(&["solve", net.join("dc.json").to_str().unwrap(), "--gantt", svg.to_str().unwrap()]);
+    assert!(out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("W1001"));
+    assert!(!svg.exists());
+    std::fs::remove_dir_all(&tmp).unwrap();
+}

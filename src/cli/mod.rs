@@ -12,6 +12,7 @@ mod explain;
 mod fmt;
 pub mod io;
 mod load;
+mod picture;
 pub mod simulate;
 pub mod solve;
 

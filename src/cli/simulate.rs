@@ -51,6 +51,8 @@ pub struct Args {
     pub max_states: Option<usize>,
     #[command(flatten)]
     pub lowering: super::build::LowerArgs,
+    #[command(flatten)]
+    pub gantt: super::picture::GanttArgs,
 }
 
 #[derive(Copy, Clone, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -157,6 +159,13 @@ pub fn run(args: Args, session: &mut Session) -> Option<ExitCode> {
     match simulate::simulate(ctl, &model, &sim) {
         Ok(report) => {
             print_report(&args, &model, &report, bound);
+            let nature = model.tokens.iter().map(|t| !t.controllable).collect();
+            let runs = report
+                .runs
+                .iter()
+                .map(|r| r.trace.iter().map(|e| (e.token, model.units(e.time))).collect())
+                .collect();
+            args.gantt.write(session, &p.plan, nature, runs, &args.files);
             None
         }
         Err(d) => internal(session, d),

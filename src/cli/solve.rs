@@ -53,6 +53,8 @@ pub struct Args {
     pub objective: ObjectiveArg,
     #[command(flatten)]
     pub lowering: super::build::LowerArgs,
+    #[command(flatten)]
+    pub gantt: super::picture::GanttArgs,
 }
 
 #[derive(Copy, Clone, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -101,7 +103,20 @@ macro_rules! out {
 /// Runs the command; `Some(code)` overrides the session's exit code.
 pub fn run(args: Args, session: &mut Session) -> Option<ExitCode> {
     let time = args.objective == ObjectiveArg::Time;
-    let (net, target) = load_network_for(&args.files, &args.lowering.options(), time, session)?;
+    let (net, target, plan) =
+        load_network_for(&args.files, &args.lowering.options(), time, session)?;
+    if let Some(plan) = &plan {
+        let nature = match crate::exec::zone::token_edges(&net, plan) {
+            Ok(edges) => {
+                let n = plan.tokens().count();
+                crate::exec::zone::controllable_tokens(&net, &edges, n).iter().map(|c| !c).collect()
+            }
+            Err(_) => super::picture::nature_of(plan, None),
+        };
+        args.gantt.write(session, plan, nature, Vec::new(), &args.files);
+    } else if args.gantt.gantt.is_some() {
+        session.report([Diagnostic::warning("W1001", "--gantt draws a plan; a network file has none")]);
+    }
     let query = match pick_query(&net, args.query) {
         Ok(q) => q.clone(),
         Err(d) => {
@@ -261,17 +276,17 @@ pub fn load_network(
     lowering: &crate::ta::lower::Options,
     session: &mut Session,
 ) -> Option<Network> {
-    load_network_for(files, lowering, false, session).map(|(n, _)| n)
+    load_network_for(files, lowering, false, session).map(|(n, _, _)| n)
 }
 
 /// [`load_network`], with the plan's makespan target ([`crate::exec::makespan_target`])
-/// when `target` and the network was lowered from a plan.
+/// when `target` and the network was lowered from a plan, and the plan.
 fn load_network_for(
     files: &[PathBuf],
     lowering: &crate::ta::lower::Options,
     target: bool,
     session: &mut Session,
-) -> Option<(Network, Option<crate::ta::Prop>)> {
+) -> Option<(Network, Option<crate::ta::Prop>, Option<crate::ir::Plan>)> {
     if !(1..=2).contains(&files.len()) {
         session.report([unsupported()]);
         return None;
@@ -284,12 +299,12 @@ fn load_network_for(
         ([], _) => {
             let (net, p) = super::build::lower_loaded(session, &loaded, lowering)?;
             let t = target.then(|| crate::exec::makespan_target(&net, &p.plan).ok()).flatten();
-            Some((net, t))
+            Some((net, t, Some(p.plan.clone())))
         }
         ([net], 1) => crate::export::json::read_json(&session.sources.get(*net).text)
             .map_err(|d| session.report([d]))
             .ok()
-            .map(|n| (n, None)),
+            .map(|n| (n, None, None)),
         _ => {
             session.report([unsupported()]);
             None

@@ -436,6 +436,12 @@ for the world that the model describes.",
 the limit.",
     },
     CodeInfo {
+        code: "W1001",
+        title: "--gantt without a plan",
+        explanation: "`--gantt FILE.svg` draws the plan; `tgac solve NET.json` solves a network \
+file, which holds no plan, so no chart is drawn. Solve the domain and the plan instead.",
+    },
+    CodeInfo {
         code: "E1007",
         title: "internal error: a run does not progress",
         explanation: "A simulated run took more than the step limit of moves without reaching the \
