@@ -370,3 +370,31 @@ fn gantt_charts() {
     assert!(!svg.exists());
     std::fs::remove_dir_all(&tmp).unwrap();
 }
+
+/// `build --emit svg` draws the automata with Graphviz when `dot` is installed, and
+/// says that it is not (E1011) otherwise, writing the other formats anyway.
+#[test]
+fn emit_svg_needs_graphviz() {
+    let tmp = std::env::temp_dir().join(format!("tgac-svg-{}", std::process::id()));
+    let out = tgac(&[
+        "build",
+        "examples/stnu/stnu.ddl",
+        "examples/stnu/dc.plan",
+        "--emit",
+        "q,svg",
+        "-o",
+        tmp.to_str().unwrap(),
+    ]);
+    let has_dot = std::process::Command::new("dot").arg("-V").output().is_ok();
+    assert!(tmp.join("dc.q").exists());
+    if has_dot {
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        let svg = std::fs::read_to_string(tmp.join("dc.svg")).unwrap();
+        assert!(svg.contains("<svg") && svg.contains("Plan_Work_work"));
+    } else {
+        assert_eq!(out.status.code(), Some(1));
+        assert!(String::from_utf8_lossy(&out.stderr).contains("E1011"));
+        assert!(!tmp.join("dc.svg").exists());
+    }
+    std::fs::remove_dir_all(&tmp).unwrap();
+}

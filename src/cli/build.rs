@@ -26,7 +26,8 @@ pub struct Args {
     /// Output directory (created if missing).
     #[arg(short, long, default_value = ".")]
     pub output: PathBuf,
-    /// Formats to write, comma separated: xml, q, xta, dot, json.
+    /// Formats to write, comma separated: xml, q, xta, dot, json, and svg (the
+    /// automata drawn by Graphviz's `dot`, when it is installed).
     #[arg(long, value_delimiter = ',', default_value = "xml,q")]
     pub emit: Vec<String>,
     #[command(flatten)]
@@ -68,7 +69,8 @@ impl LowerArgs {
 
 pub fn run(args: Args, session: &mut Session) {
     let mut formats = Vec::new();
-    for e in &args.emit {
+    let svg = args.emit.iter().any(|e| e == "svg");
+    for e in args.emit.iter().filter(|e| *e != "svg") {
         match Format::parse(e) {
             Some(f) if !formats.contains(&f) => formats.push(f),
             Some(_) => {}
@@ -76,7 +78,7 @@ pub fn run(args: Args, session: &mut Session) {
                 "E0513",
                 format!("unknown format `{e}` in --emit"),
             )
-            .help("the formats are xml, q, xta, dot and json")]),
+            .help("the formats are xml, q, xta, dot, json and svg (with Graphviz)")]),
         }
     }
     if session.has_errors() {
@@ -111,6 +113,17 @@ pub fn run(args: Args, session: &mut Session) {
         }
         if let Err(d) = super::io::write_atomic(&path, text.as_bytes(), &args.files) {
             session.report([d]);
+        }
+    }
+    if svg {
+        let path = args.output.join(format!("{name}.svg"));
+        match super::picture::dot_to_svg(&Format::Dot.write(&net)) {
+            Ok(bytes) => {
+                if let Err(d) = super::io::write_atomic(&path, &bytes, &args.files) {
+                    session.report([d]);
+                }
+            }
+            Err(d) => session.report([d]),
         }
     }
     if args.stats {

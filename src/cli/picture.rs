@@ -1,5 +1,5 @@
 //! `--gantt FILE.svg` (on `check`, `solve` and `simulate`): the plan's Gantt chart,
-//! written atomically.
+//! written atomically; `build --emit svg`: the automata drawn by Graphviz.
 
 use super::Session;
 use crate::ir::Plan;
@@ -54,4 +54,34 @@ pub fn nature_of(plan: &Plan, domain: Option<&crate::ir::Domain>) -> Vec<bool> {
             .flat_map(|tl| tl.tokens.iter().map(move |t| tl.external || t.controllable == Some(false)))
             .collect(),
     }
+}
+
+/// The DOT text drawn as SVG by Graphviz's `dot -Tsvg`; E1011 when `dot` is not
+/// installed (or fails).
+pub fn dot_to_svg(dot: &str) -> Result<Vec<u8>, crate::diagnostic::Diagnostic> {
+    use std::io::Write;
+    use std::process::{Command, Stdio};
+    let missing = |why: String| {
+        crate::diagnostic::Diagnostic::error(
+            "E1011",
+            format!("--emit svg needs Graphviz's `dot`, which {why}"),
+        )
+        .help("install Graphviz (`apt-get install graphviz`), or write `--emit dot` and draw it elsewhere")
+    };
+    let mut child = Command::new("dot")
+        .arg("-Tsvg")
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .map_err(|e| missing(format!("could not be run here ({e})")))?;
+    if let Some(mut stdin) = child.stdin.take() {
+        stdin.write_all(dot.as_bytes()).map_err(|e| missing(format!("did not read its input ({e})")))?;
+    }
+    let out = child.wait_with_output().map_err(|e| missing(format!("failed ({e})")))?;
+    if !out.status.success() {
+        let err = String::from_utf8_lossy(&out.stderr);
+        return Err(missing(format!("failed: {}", err.trim())));
+    }
+    Ok(out.stdout)
 }

@@ -151,12 +151,22 @@ fn draw(
 }
 
 /// Codes of the pictures.
-pub const CODES: &[CodeInfo] = &[CodeInfo {
-    code: "E1010",
-    title: "a picture could not be drawn",
-    explanation: "Drawing the Gantt chart (or another SVG picture) failed inside the drawing \
+pub const CODES: &[CodeInfo] = &[
+    CodeInfo {
+        code: "E1010",
+        title: "a picture could not be drawn",
+        explanation: "Drawing the Gantt chart (or another SVG picture) failed inside the drawing \
 library, before anything was written. The message says why; the picture is not written.",
-}];
+    },
+    CodeInfo {
+        code: "E1011",
+        title: "Graphviz is needed for --emit svg",
+        explanation: "`tgac build --emit svg` draws the automata by running Graphviz's `dot -Tsvg` \
+on the DOT text that `--emit dot` writes. `dot` is not installed here (or it failed, with the \
+message shown). Install Graphviz, or write `--emit dot` and draw the file elsewhere; the other \
+formats asked for are written anyway.",
+    },
+];
 
 #[cfg(test)]
 mod tests {
