@@ -23,6 +23,12 @@ pub struct Args {
     /// Which query of the network to solve (1 = the first).
     #[arg(long, default_value_t = 1)]
     pub query: usize,
+    /// UPPAAL models: solve every query, in order.
+    #[arg(long)]
+    pub all_queries: bool,
+    /// UPPAAL XTA models: the query file (default: `MODEL.q` beside the model).
+    #[arg(long, value_name = "FILE")]
+    pub queries: Option<PathBuf>,
     /// Output of the verdict and statistics.
     #[arg(long, value_enum, default_value_t = Format::Human)]
     pub format: Format,
@@ -48,7 +54,7 @@ pub struct Args {
     #[arg(long, value_enum, default_value_t = AlgorithmArg::Auto)]
     pub algorithm: AlgorithmArg,
     /// `control`: decide the query; `time`: also minimise the worst-case time to
-    /// its goal (reachability queries; UPPAAL-TIGA's `control_t*`).
+    /// its goal (reachability queries; UPPAAL-TIGA's `control_t*`), on zones.
     #[arg(long, value_enum, default_value_t = ObjectiveArg::Control)]
     pub objective: ObjectiveArg,
     #[command(flatten)]
@@ -65,13 +71,18 @@ pub enum AlgorithmArg {
     OnTheFly,
     /// One exact evaluation per discrete state, successors first (acyclic graphs only)
     Backward,
+    /// The exact STNU path (Morris 2014 and a dispatcher); fails with the reason when
+    /// the plan is not an STNU
+    Stnu,
+    /// Zones even when the plan is an STNU (`auto` among the zone algorithms)
+    Zones,
 }
 
 impl AlgorithmArg {
     pub fn algorithm(self) -> solver::game::Algorithm {
         use solver::game::Algorithm;
         match self {
-            AlgorithmArg::Auto => Algorithm::Auto,
+            AlgorithmArg::Auto | AlgorithmArg::Zones | AlgorithmArg::Stnu => Algorithm::Auto,
             AlgorithmArg::OnTheFly => Algorithm::OnTheFly,
             AlgorithmArg::Backward => Algorithm::Backward,
         }
@@ -102,21 +113,28 @@ macro_rules! out {
 
 /// Runs the command; `Some(code)` overrides the session's exit code.
 pub fn run(args: Args, session: &mut Session) -> Option<ExitCode> {
+    if super::uppaal::is_uppaal(&args.files) {
+        return run_uppaal(args, session);
+    }
+    if !(1..=2).contains(&args.files.len()) {
+        session.report([unsupported()]);
+        return None;
+    }
+    let loaded = super::load::load(&args.files, session);
+    if session.has_errors() {
+        return None;
+    }
     let time = args.objective == ObjectiveArg::Time;
-    let (net, target, plan) =
-        load_network_for(&args.files, &args.lowering.options(), time, session)?;
-    if let Some(plan) = &plan {
-        let nature = match crate::exec::zone::token_edges(&net, plan) {
-            Ok(edges) => {
-                let n = plan.tokens().count();
-                crate::exec::zone::controllable_tokens(&net, &edges, n).iter().map(|c| !c).collect()
-            }
-            Err(_) => super::picture::nature_of(plan, None),
-        };
-        args.gantt.write(session, plan, nature, Vec::new(), &args.files);
+    if loaded.plans.len() == 1 {
+        gantt(&args, &loaded, session);
     } else if args.gantt.gantt.is_some() {
         session.report([Diagnostic::warning("W1001", "--gantt draws a plan; a network file has none")]);
     }
+    // The time objective is solved on zones.
+    if !time && let Some(done) = super::solve_stnu::run(&args, &loaded, session) {
+        return done;
+    }
+    let net = network_of(&loaded, args.files.len(), &args.lowering.options(), session)?;
     let query = match pick_query(&net, args.query) {
         Ok(q) => q.clone(),
         Err(d) => {
@@ -139,7 +157,11 @@ pub fn run(args: Args, session: &mut Session) -> Option<ExitCode> {
             None
         },
     };
-    if args.objective == ObjectiveArg::Time {
+    if time {
+        let target = match loaded.plans.as_slice() {
+            [p] => crate::exec::makespan_target(&net, &p.plan).ok(),
+            _ => None,
+        };
         let outcome = solver::optimal::time_optimal(&net, &query, target.as_ref(), &mut opts);
         progress.clear();
         return match outcome {
@@ -178,6 +200,45 @@ pub fn run(args: Args, session: &mut Session) -> Option<ExitCode> {
     report(&args, &decision, None, session)
 }
 
+/// `--gantt`: the plan's chart, nature's tokens as the lowering makes them.
+fn gantt(args: &Args, loaded: &super::load::Loaded, session: &mut Session) {
+    if args.gantt.gantt.is_none() {
+        return;
+    }
+    let Ok((domain, p)) = super::load::single_plan(loaded, false) else { return };
+    let (net, _) = crate::ta::lower::lower(domain, &p.plan, &args.lowering.options());
+    let edges = net.as_ref().and_then(|n| crate::exec::zone::token_edges(n, &p.plan).ok());
+    let nature = match (&net, edges) {
+        (Some(net), Some(edges)) => {
+            let n = p.plan.tokens().count();
+            crate::exec::zone::controllable_tokens(net, &edges, n).iter().map(|c| !c).collect()
+        }
+        _ => super::picture::nature_of(&p.plan, domain),
+    };
+    args.gantt.write(session, &p.plan, nature, Vec::new(), &args.files);
+}
+
+/// An UPPAAL model: verifytga's answers (see [`super::uppaal`]).
+fn run_uppaal(args: Args, session: &mut Session) -> Option<ExitCode> {
+    let mut progress = Progress::new();
+    let mut hook = |s: &Stats| progress.show(s);
+    let tty = std::io::stderr().is_terminal();
+    let mut opts = Options {
+        max_states: args.max_states,
+        timeout: args.timeout.map(Duration::from_secs_f64),
+        max_memory: Some(args.max_memory.map_or_else(default_memory, |m| m << 20)),
+        algorithm: args.algorithm.algorithm(),
+        progress: if tty && session.error_format == ErrorFormat::Human {
+            Some(&mut hook)
+        } else {
+            None
+        },
+    };
+    let code = super::uppaal::run(args, session, &mut opts);
+    progress.clear();
+    code
+}
+
 /// Prints the decision; `optimum` is the time-optimal bound and the number of games solved.
 fn report(
     args: &Args,
@@ -206,7 +267,8 @@ fn report(
                 let bytes = if path.extension().is_some_and(|e| e == "json") {
                     serde_json::to_string_pretty(&ev.json).unwrap_or_default() + "\n"
                 } else {
-                    ev.text.clone()
+                    let sat = *verdict == Verdict::Controllable;
+                    crate::uppaal::verdict_lines(args.query, args.query, sat) + &ev.text
                 };
                 if let Err(d) = super::io::write_atomic(path, bytes.as_bytes(), &args.files) {
                     session.report([d]);
@@ -276,17 +338,6 @@ pub fn load_network(
     lowering: &crate::ta::lower::Options,
     session: &mut Session,
 ) -> Option<Network> {
-    load_network_for(files, lowering, false, session).map(|(n, _, _)| n)
-}
-
-/// [`load_network`], with the plan's makespan target ([`crate::exec::makespan_target`])
-/// when `target` and the network was lowered from a plan, and the plan.
-fn load_network_for(
-    files: &[PathBuf],
-    lowering: &crate::ta::lower::Options,
-    target: bool,
-    session: &mut Session,
-) -> Option<(Network, Option<crate::ta::Prop>, Option<crate::ir::Plan>)> {
     if !(1..=2).contains(&files.len()) {
         session.report([unsupported()]);
         return None;
@@ -295,16 +346,25 @@ fn load_network_for(
     if session.has_errors() {
         return None;
     }
-    match (loaded.networks.as_slice(), files.len()) {
-        ([], _) => {
-            let (net, p) = super::build::lower_loaded(session, &loaded, lowering)?;
-            let t = target.then(|| crate::exec::makespan_target(&net, &p.plan).ok()).flatten();
-            Some((net, t, Some(p.plan.clone())))
-        }
+    network_of(&loaded, files.len(), lowering, session)
+}
+
+/// The network of loaded inputs (see [`load_network`]).
+fn network_of(
+    loaded: &super::load::Loaded,
+    files: usize,
+    lowering: &crate::ta::lower::Options,
+    session: &mut Session,
+) -> Option<Network> {
+    if !loaded.stnus.is_empty() {
+        session.report([unsupported()]);
+        return None;
+    }
+    match (loaded.networks.as_slice(), files) {
+        ([], _) => super::build::lower_loaded(session, loaded, lowering).map(|(net, _)| net),
         ([net], 1) => crate::export::json::read_json(&session.sources.get(*net).text)
             .map_err(|d| session.report([d]))
-            .ok()
-            .map(|n| (n, None, None)),
+            .ok(),
         _ => {
             session.report([unsupported()]);
             None
@@ -312,10 +372,10 @@ fn load_network_for(
     }
 }
 
-fn unsupported() -> Diagnostic {
+pub(super) fn unsupported() -> Diagnostic {
     Diagnostic::error(
         "E0609",
-        "`tgac solve` takes a network `NET.json`, a domain and a plan, or a plan alone (plan2tiga)",
+        "`tgac solve` takes a network `NET.json`, an STNU `NET.stnu` (GraphML), a domain and a plan, or a plan alone (plan2tiga)",
     )
 }
 

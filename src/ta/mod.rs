@@ -160,6 +160,8 @@ pub enum Expr {
     Not(Box<Expr>),
     Neg(Box<Expr>),
     Bin(BinOp, Box<Expr>, Box<Expr>),
+    /// `c ? a : b` (from UPPAAL models: conditionals, functions, dynamic array indices).
+    Cond(Box<Expr>, Box<Expr>, Box<Expr>),
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -286,10 +288,11 @@ pub const CODES: &[CodeInfo] = &[
     CodeInfo {
         code: "E0503",
         title: "unallocated token cannot be lowered in the paper encoding",
-        explanation: "An `unallocated` token of a PLATINUm plan has no value, so the paper's \
-                      encoding cannot tell the state variable what to become. Allocate a value \
-                      or use `--encoding plan2tiga`, which keeps unallocated tokens as plain \
-                      locations.",
+        explanation: "No longer emitted. The paper encoding once refused `unallocated` \
+                      tokens; it now lowers them, and the unallocated intervals the timeline \
+                      reading leaves before late tokens: the state variable waits in its \
+                      `released` location, for a time the plan bounds, until the interval's \
+                      owner ends it (docs/encoding.md, Unallocated intervals).",
     },
     CodeInfo {
         code: "E0504",
@@ -502,6 +505,11 @@ impl Expr {
                 a.visit_vars(f);
                 b.visit_vars(f);
             }
+            Expr::Cond(c, a, b) => {
+                c.visit_vars(f);
+                a.visit_vars(f);
+                b.visit_vars(f);
+            }
             Expr::Int(_) | Expr::Bool(_) => {}
         }
     }
@@ -512,6 +520,11 @@ impl Expr {
             Expr::Var(v) => *v = f(*v),
             Expr::Not(e) | Expr::Neg(e) => e.map_vars(f),
             Expr::Bin(_, a, b) => {
+                a.map_vars(f);
+                b.map_vars(f);
+            }
+            Expr::Cond(c, a, b) => {
+                c.map_vars(f);
                 a.map_vars(f);
                 b.map_vars(f);
             }
