@@ -1,7 +1,7 @@
-//! Executive benchmarks: the time the zone controller takes per event (one
-//! observation of nature's or one decision), replaying a recorded run of the STNU
-//! plan and of the rover plans against the controller; and a whole simulated run
-//! through the executive (with its plan-level monitor) per event.
+//! Executive benchmarks: the time a controller takes per event (one observation of
+//! nature's or one decision), replaying a recorded run of the STNU plan and of the
+//! rover plans against the zone controller and against the STNU dispatcher; and a
+//! whole simulated run through the executive (with its plan-level monitor) per event.
 
 #[path = "../tests/builders/mod.rs"]
 mod builders;
@@ -50,6 +50,22 @@ fn bench(c: &mut Criterion) {
                 }
             })
         });
+        // The STNU dispatcher on the same events.
+        if let tgac::exec::dispatch::Stnu::Controller(mut disp, _) =
+            tgac::exec::dispatch::stnu_controller(&p, &d, &Default::default(), 10)
+        {
+            g.bench_function(format!("{name}-dispatcher"), |b| {
+                b.iter(|| {
+                    disp.reset();
+                    for e in &events {
+                        if e.by == Who::Nature {
+                            disp.observe(e.time, e.token).expect("observes");
+                        }
+                        disp.decide(e.time).expect("decides");
+                    }
+                })
+            });
+        }
         g.throughput(Throughput::Elements(run.trace.len() as u64));
         g.bench_function(format!("{name}-simulated-run"), |b| {
             b.iter(|| simulate::simulate(&mut ctl, &model, &opts).expect("runs"))

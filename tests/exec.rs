@@ -398,3 +398,46 @@ fn emit_svg_needs_graphviz() {
     }
     std::fs::remove_dir_all(&tmp).unwrap();
 }
+
+/// The STNU dispatcher plugs into the same executive: on the DC plan its runs meet
+/// every constraint and follow the hand solution under every nature, with the same
+/// traces as the zone controller's; the not-DC plan has no dispatcher (E1001).
+#[test]
+fn stnu_dispatcher_as_controller() {
+    use tgac::exec::dispatch::{Stnu, stnu_controller};
+    let (d, p) = stnu("dc");
+    let net = network(&d, &p);
+    let strat = solve(&net).1.unwrap();
+    for nature in MODES {
+        let opts = SimOptions { runs: 20, seed: 2, nature };
+        let Stnu::Controller(ctl, controllable) = stnu_controller(&p, &d, &Default::default(), 10)
+        else {
+            panic!("dc is a DC STNU")
+        };
+        let model = exec::plan_model(&p, Some(&d), &controllable, 10);
+        let by_stnu = simulate::simulate(ctl, &model, &opts).unwrap();
+        let (zmodel, zctl) =
+            exec::zone_controller(&net, &net.queries[0], strat.clone(), &p, Some(&d), 10).unwrap();
+        let by_zones = simulate::simulate(zctl, &zmodel, &opts).unwrap();
+        for (a, b) in by_stnu.runs.iter().zip(&by_zones.runs) {
+            let at = |r: &simulate::Run, tok| r.trace.iter().find(|e| e.token == tok).unwrap().time;
+            assert_eq!((at(a, 0), at(a, 2)), (at(b, 0), at(b, 2)), "{nature:?}");
+            assert_eq!(at(a, 2), at(a, 0).min(20));
+        }
+    }
+    let (d, p) = stnu("not_dc");
+    let Stnu::NotControllable(diag) = stnu_controller(&p, &d, &Default::default(), 10) else {
+        panic!("not_dc is not DC")
+    };
+    assert_eq!(diag.code, "E1001");
+    let out = tgac(&[
+        "simulate",
+        "examples/stnu/stnu.ddl",
+        "examples/stnu/dc.plan",
+        "--controller",
+        "stnu",
+        "--objective",
+        "time",
+    ]);
+    assert!(String::from_utf8_lossy(&out.stderr).contains("E1008"));
+}

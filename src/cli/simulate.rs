@@ -40,6 +40,10 @@ pub struct Args {
     /// `control`: run the controller `solve` finds; `time`: run the time-optimal one.
     #[arg(long, value_enum, default_value_t = super::solve::ObjectiveArg::Control)]
     pub objective: super::solve::ObjectiveArg,
+    /// Which controller runs: the zone strategy of the timed game, or the dispatcher
+    /// of the plan's STNU (plans that are STNUs only).
+    #[arg(long, value_enum, default_value_t = ControllerArg::Zones)]
+    pub controller: ControllerArg,
     /// Print each run's trace (human format; JSON always has them).
     #[arg(long)]
     pub trace: bool,
@@ -53,6 +57,14 @@ pub struct Args {
     pub lowering: super::build::LowerArgs,
     #[command(flatten)]
     pub gantt: super::picture::GanttArgs,
+}
+
+#[derive(Copy, Clone, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum ControllerArg {
+    /// The winning strategy of the timed game (zones)
+    Zones,
+    /// The real-time dispatcher of the plan's STNU (Morris 2014)
+    Stnu,
 }
 
 #[derive(Copy, Clone, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -86,6 +98,9 @@ pub fn run(args: Args, session: &mut Session) -> Option<ExitCode> {
     }
     let (net, p) = super::build::lower_loaded(session, &loaded, &args.lowering.options())?;
     let domain = p.domain.and_then(|i| loaded.domains[i].as_ref());
+    if args.controller == ControllerArg::Stnu {
+        return run_dispatcher(&args, &p.plan, domain, session);
+    }
     let Some(query) = net.queries.first().cloned() else {
         session.report([Diagnostic::error("E0605", "the network has no query")]);
         return None;
@@ -159,17 +174,65 @@ pub fn run(args: Args, session: &mut Session) -> Option<ExitCode> {
     match simulate::simulate(ctl, &model, &sim) {
         Ok(report) => {
             print_report(&args, &model, &report, bound);
-            let nature = model.tokens.iter().map(|t| !t.controllable).collect();
-            let runs = report
-                .runs
-                .iter()
-                .map(|r| r.trace.iter().map(|e| (e.token, model.units(e.time))).collect())
-                .collect();
-            args.gantt.write(session, &p.plan, nature, runs, &args.files);
+            draw(&args, &p.plan, &model, &report, session);
             None
         }
         Err(d) => internal(session, d),
     }
+}
+
+/// `--controller stnu`: the dispatcher of the plan's STNU.
+fn run_dispatcher(
+    args: &Args,
+    plan: &crate::ir::Plan,
+    domain: Option<&crate::ir::Domain>,
+    session: &mut Session,
+) -> Option<ExitCode> {
+    use crate::exec::dispatch::{Stnu, stnu_controller};
+    let Some(domain) = domain else {
+        session.report([Diagnostic::error("E1002", "the STNU dispatcher needs the plan's domain")]);
+        return None;
+    };
+    if args.objective == super::solve::ObjectiveArg::Time {
+        session.report([Diagnostic::error(
+            "E1008",
+            "`--objective time` runs a time-optimal zone strategy; the STNU dispatcher has none",
+        )
+        .help("use `--controller zones` with `--objective time`")]);
+        return None;
+    }
+    let (ctl, controllable) = match stnu_controller(plan, domain, &args.lowering.options(), args.resolution) {
+        Stnu::Controller(c, k) => (c, k),
+        Stnu::NotControllable(d) => {
+            session.report([d]);
+            return None;
+        }
+        Stnu::NotStnu(reasons) => {
+            session.report(reasons);
+            return None;
+        }
+    };
+    let model = crate::exec::plan_model(plan, Some(domain), &controllable, args.resolution);
+    let sim = SimOptions { runs: args.runs, seed: args.seed, nature: args.nature.mode() };
+    match simulate::simulate(ctl, &model, &sim) {
+        Ok(report) => {
+            print_report(args, &model, &report, None);
+            draw(args, plan, &model, &report, session);
+            None
+        }
+        Err(d) => internal(session, d),
+    }
+}
+
+/// `--gantt`: the plan with the runs' ends.
+fn draw(args: &Args, plan: &crate::ir::Plan, model: &PlanModel, report: &Report, session: &mut Session) {
+    let nature = model.tokens.iter().map(|t| !t.controllable).collect();
+    let runs = report
+        .runs
+        .iter()
+        .map(|r| r.trace.iter().map(|e| (e.token, model.units(e.time))).collect())
+        .collect();
+    args.gantt.write(session, plan, nature, runs, &args.files);
 }
 
 fn internal(session: &mut Session, d: Diagnostic) -> Option<ExitCode> {

@@ -8,8 +8,10 @@
 //! tick after the bound. A controller is anything that implements [`Controller`]:
 //! it is told the ends of nature's tokens as they are observed and asked, at each
 //! instant, which of its tokens to end now and when it wants to be asked again.
-//! The zone strategy of a solved game is one; an STNU dispatcher is another.
+//! The zone strategy of a solved game is one ([`zone`]); the dispatcher of a plan
+//! that is an STNU is another ([`dispatch`]).
 
+pub mod dispatch;
 pub mod simulate;
 pub mod zone;
 
@@ -189,6 +191,23 @@ fn locate(plan: &Plan, g: TokenId) -> (usize, usize) {
     (plan.timelines.len(), 0)
 }
 
+/// The model of `plan` over `domain` whose token ends are the controller's where
+/// `controllable` says (as a controller has them): nature's tokens get their
+/// value's duration in the domain as contingent bounds.
+pub fn plan_model(
+    plan: &Plan,
+    domain: Option<&crate::ir::Domain>,
+    controllable: &[bool],
+    ticks_per_unit: i64,
+) -> PlanModel {
+    let mut resolved = domain.and_then(|d| crate::plan::resolve(plan, d).0);
+    if let Some(r) = &mut resolved {
+        r.controllable = controllable.to_vec();
+    }
+    let stn = Stn::from_plan(plan, resolved.as_ref(), domain);
+    PlanModel::new(plan, stn, controllable, ticks_per_unit)
+}
+
 /// The zone controller of `strategy` (a checked strategy of `query` on `net`, the
 /// network lowered from `plan` over `domain`) and the plan's model, with
 /// `ticks_per_unit` ticks per time unit.
@@ -202,12 +221,7 @@ pub fn zone_controller<'n>(
 ) -> Result<(PlanModel, zone::ZoneController<'n>), Diagnostic> {
     let edges = zone::token_edges(net, plan)?;
     let controllable = zone::controllable_tokens(net, &edges, plan.tokens().count());
-    let mut resolved = domain.and_then(|d| crate::plan::resolve(plan, d).0);
-    if let Some(r) = &mut resolved {
-        r.controllable = controllable.clone();
-    }
-    let stn = Stn::from_plan(plan, resolved.as_ref(), domain);
-    let model = PlanModel::new(plan, stn, &controllable, ticks_per_unit);
+    let model = plan_model(plan, domain, &controllable, ticks_per_unit);
     let ctl = zone::ZoneController::new(net, query, strategy, edges, ticks_per_unit)?;
     Ok((model, ctl))
 }
@@ -434,6 +448,13 @@ for the world that the model describes.",
         explanation: "`tgac simulate` solves the plan first; the solve stopped at a limit \
 (`--timeout`, `--max-states`, memory) before a verdict, so there is no controller to run. Raise \
 the limit.",
+    },
+    CodeInfo {
+        code: "E1008",
+        title: "the STNU dispatcher has no time-optimal form",
+        explanation: "`tgac simulate --controller stnu --objective time` asks for a time-optimal \
+controller from the STNU path, which has none: its dispatcher executes every point as early as it \
+may, and it is not synthesised against a time bound. Use `--controller zones --objective time`.",
     },
     CodeInfo {
         code: "W1001",

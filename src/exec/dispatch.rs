@@ -1,0 +1,130 @@
+//! The STNU dispatcher (`stnu::Dispatcher`, the controller of a plan that is a
+//! dynamically controllable STNU) as an executive's [`Controller`]: token ends are
+//! the STNU's points (the plan's temporal network's), ticks are its time unit (the
+//! dispatchable network's weights are scaled by the ticks per unit).
+
+use super::{Controller, Next, Step, Tick, TokenId};
+use crate::diagnostic::Diagnostic;
+use crate::ir::stn::Stn;
+use crate::ir::{Domain, Plan};
+use crate::stnu::{self, Dispatchable, Dispatcher, Event, Point};
+
+/// The dispatcher of a plan's STNU, driven by token ends.
+pub struct StnuController {
+    start: Dispatcher,
+    d: Dispatcher,
+    token_of_point: Vec<Option<TokenId>>,
+    point_of_token: Vec<Point>,
+    /// Points executed by the dispatcher during an observation, reported at the next decision.
+    pending: Vec<Point>,
+}
+
+/// What [`stnu_controller`] found.
+pub enum Stnu {
+    /// The controller, and whether each token's end is the controller's.
+    Controller(StnuController, Vec<bool>),
+    /// The plan is an STNU that is not dynamically controllable (E1001).
+    NotControllable(Diagnostic),
+    /// The plan is not an STNU: the reasons (E0701).
+    NotStnu(Vec<Diagnostic>),
+}
+
+/// The dispatcher of `plan` over `domain`, with `ticks_per_unit` ticks per time unit.
+pub fn stnu_controller(
+    plan: &Plan,
+    domain: &Domain,
+    opts: &crate::ta::lower::Options,
+    ticks_per_unit: i64,
+) -> Stnu {
+    let rec = match stnu::recognise(domain, plan, opts) {
+        Ok(r) => r,
+        Err(reasons) => return Stnu::NotStnu(reasons),
+    };
+    let dispatchable = match stnu::check(&rec.network) {
+        stnu::Check::Controllable(d) => d,
+        stnu::Check::NotControllable(_) => {
+            return Stnu::NotControllable(Diagnostic::error(
+                "E1001",
+                format!("the plan `{}` is not dynamically controllable: there is no dispatcher to run", plan.name),
+            )
+            .help("`tgac solve --algorithm stnu` shows the negative cycle on the plan's tokens"));
+        }
+    };
+    let scaled = scale(&dispatchable, ticks_per_unit);
+    let stn = Stn::from_plan(plan, None, None);
+    let n = plan.tokens().count();
+    let point_of_token: Vec<Point> = (0..n).map(|g| stn.end(g)).collect();
+    let mut token_of_point = vec![None; scaled.points];
+    for (g, &p) in point_of_token.iter().enumerate() {
+        if let Some(slot) = token_of_point.get_mut(p) {
+            *slot = Some(g);
+        }
+    }
+    let mut controllable = vec![true; n];
+    for &g in &rec.link_token {
+        controllable[g] = false;
+    }
+    let start = Dispatcher::new(&scaled);
+    let ctl = StnuController {
+        d: start.clone(),
+        start,
+        token_of_point,
+        point_of_token,
+        pending: Vec::new(),
+    };
+    Stnu::Controller(ctl, controllable)
+}
+
+/// The network with every weight in ticks.
+fn scale(d: &Dispatchable, s: i64) -> Dispatchable {
+    let mut out = d.clone();
+    out.links.iter_mut().for_each(|l| (l.2, l.3) = (l.2 * s, l.3 * s));
+    out.edges.iter_mut().for_each(|e| e.2 *= s);
+    out.waits.iter_mut().for_each(|w| w.delay *= s);
+    out
+}
+
+impl StnuController {
+    fn tokens(&self, points: &[Point]) -> Vec<TokenId> {
+        points.iter().filter_map(|&p| self.token_of_point.get(p).copied().flatten()).collect()
+    }
+}
+
+impl Controller for StnuController {
+    fn reset(&mut self) {
+        self.d = self.start.clone();
+        self.pending.clear();
+    }
+
+    fn observe(&mut self, now: Tick, token: TokenId) -> Result<(), Diagnostic> {
+        let point = self.point_of_token[token];
+        match self.d.step(Event::Observe { point, time: now }) {
+            Ok(executed) => {
+                self.pending.extend_from_slice(executed);
+                Ok(())
+            }
+            Err(v) => Err(Diagnostic::error("E1005", format!("the dispatcher refuses the event: {}", v.message))),
+        }
+    }
+
+    fn decide(&mut self, now: Tick) -> Result<Step, Diagnostic> {
+        let executed = match self.d.step(Event::Tick { time: now }) {
+            Ok(e) => e.to_vec(),
+            Err(v) => {
+                return Err(Diagnostic::error(
+                    "E1003",
+                    format!("internal error: the dispatcher missed a deadline: {}", v.message),
+                ));
+            }
+        };
+        let mut points = std::mem::take(&mut self.pending);
+        points.extend(executed);
+        let ended = self.tokens(&points);
+        let next = if self.d.finished() {
+            Next::Done
+        } else {
+            self.d.next_time().map_or(Next::Event, Next::At)
+        };
+        Ok(Step { ended, next })
+    }
+}
