@@ -185,6 +185,8 @@ pub fn registry() -> impl Iterator<Item = &'static CodeInfo> {
         crate::ir::CODES,
         crate::ta::CODES,
         crate::solver::CODES,
+        crate::exec::CODES,
+        crate::picture::CODES,
         crate::stnu::CODES,
         crate::uppaal::CODES,
     ]

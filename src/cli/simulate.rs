@@ -1,0 +1,304 @@
+//! `tgac simulate DOMAIN PLAN`: solves the plan's game, then runs the controller
+//! found against nature (`--runs`, `--seed`, `--nature`) and prints per run the
+//! completion time and the trace, and over runs mean, variance, min and max.
+//!
+//! Exit status: 0 when every run met every constraint, 1 for errors in the input
+//! or a plan that has no controller (E1001), 3 for an internal error (a violation
+//! under the checked controller, E1003/E1004/E1007, or E0606).
+
+use super::Session;
+use super::solve::{AlgorithmArg, default_memory};
+use crate::diagnostic::Diagnostic;
+use crate::exec::simulate::{self, NatureMode, Report, SimOptions};
+use crate::exec::{PlanModel, Who};
+use crate::solver::optimal::TimeOutcome;
+use crate::solver::{self, Decision, Options, Verdict};
+use std::path::PathBuf;
+use std::process::ExitCode;
+use std::time::Duration;
+
+#[derive(clap::Args, Debug)]
+pub struct Args {
+    /// `DOMAIN.ddl PLAN` (a tgac PLAN unit or a PLATINUm plan).
+    #[arg(required = true, num_args = 1..=2, value_name = "[DOMAIN] PLAN")]
+    pub files: Vec<PathBuf>,
+    /// How many runs.
+    #[arg(long, default_value_t = 20)]
+    pub runs: usize,
+    /// Seed of nature's random choices (the same seed gives the same runs).
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// How nature ends her tokens.
+    #[arg(long, value_enum, default_value_t = NatureArg::Random)]
+    pub nature: NatureArg,
+    /// Ticks per time unit of the plan (the grid of the simulated times).
+    #[arg(long, default_value_t = 10, value_parser = clap::value_parser!(i64).range(1..=1000))]
+    pub resolution: i64,
+    /// Output: per run the completion time and trace, then the summary.
+    #[arg(long, value_enum, default_value_t = super::solve::Format::Human)]
+    pub format: super::solve::Format,
+    /// `control`: run the controller `solve` finds; `time`: run the time-optimal one.
+    #[arg(long, value_enum, default_value_t = super::solve::ObjectiveArg::Control)]
+    pub objective: super::solve::ObjectiveArg,
+    /// Which controller runs: the zone strategy of the timed game, or the dispatcher
+    /// of the plan's STNU (plans that are STNUs only).
+    #[arg(long, value_enum, default_value_t = ControllerArg::Zones)]
+    pub controller: ControllerArg,
+    /// Print each run's trace (human format; JSON always has them).
+    #[arg(long)]
+    pub trace: bool,
+    /// Stop the solve after this many seconds without a verdict.
+    #[arg(long, value_name = "SECONDS")]
+    pub timeout: Option<f64>,
+    /// Stop the solve after this many symbolic states.
+    #[arg(long, value_name = "N")]
+    pub max_states: Option<usize>,
+    #[command(flatten)]
+    pub lowering: super::build::LowerArgs,
+    #[command(flatten)]
+    pub gantt: super::picture::GanttArgs,
+}
+
+#[derive(Copy, Clone, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum ControllerArg {
+    /// The winning strategy of the timed game (zones)
+    Zones,
+    /// The real-time dispatcher of the plan's STNU (Morris 2014)
+    Stnu,
+}
+
+#[derive(Copy, Clone, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum NatureArg {
+    /// Uniform over her allowed ends (seeded)
+    Random,
+    /// As early as allowed
+    Earliest,
+    /// As late as allowed
+    Latest,
+    /// Reacts to catch the controller out: just after its next action, else late
+    Adversarial,
+}
+
+impl NatureArg {
+    fn mode(self) -> NatureMode {
+        match self {
+            NatureArg::Random => NatureMode::Random,
+            NatureArg::Earliest => NatureMode::Earliest,
+            NatureArg::Latest => NatureMode::Latest,
+            NatureArg::Adversarial => NatureMode::Adversarial,
+        }
+    }
+}
+
+/// Runs the command; `Some(code)` overrides the session's exit code.
+pub fn run(args: Args, session: &mut Session) -> Option<ExitCode> {
+    let loaded = super::load::load(&args.files, session);
+    if session.has_errors() {
+        return None;
+    }
+    let (net, p) = super::build::lower_loaded(session, &loaded, &args.lowering.options())?;
+    let domain = p.domain.and_then(|i| loaded.domains[i].as_ref());
+    if args.controller == ControllerArg::Stnu {
+        return run_dispatcher(&args, &p.plan, domain, session);
+    }
+    let Some(query) = net.queries.first().cloned() else {
+        session.report([Diagnostic::error("E0605", "the network has no query")]);
+        return None;
+    };
+    let mut optimal = None;
+    let mut opts = Options {
+        max_states: args.max_states,
+        timeout: args.timeout.map(Duration::from_secs_f64),
+        max_memory: Some(default_memory()),
+        algorithm: AlgorithmArg::Auto.algorithm(),
+        progress: None,
+    };
+    let decision = match args.objective {
+        super::solve::ObjectiveArg::Control => solver::decide(&net, &query, &mut opts, true),
+        super::solve::ObjectiveArg::Time => {
+            let target = crate::exec::makespan_target(&net, &p.plan).ok();
+            match solver::optimal::time_optimal(&net, &query, target.as_ref(), &mut opts) {
+                Ok(TimeOutcome::Plain(d)) => Ok(d),
+                Ok(TimeOutcome::Optimal { bound, net: n, query: q, evidence, .. }) => {
+                    optimal = Some((bound, n, q));
+                    Ok(Decision::Decided {
+                        verdict: Verdict::Controllable,
+                        stats: Default::default(),
+                        evidence: Some(evidence),
+                    })
+                }
+                Err(d) => Err(d),
+            }
+        }
+    };
+    let strategy = match decision {
+        Err(d) => return internal(session, d),
+        Ok(Decision::Unknown { limit, .. }) => {
+            session.report([Diagnostic::error(
+                "E1006",
+                format!("the solve stopped without a verdict ({limit}): there is no controller to simulate"),
+            )]);
+            return None;
+        }
+        Ok(Decision::Decided { verdict: Verdict::NotControllable, evidence, .. }) => {
+            let mut d = Diagnostic::error(
+                "E1001",
+                format!("the plan `{}` is not controllable: there is no controller to simulate", p.plan.name),
+            )
+            .help("`tgac solve --explain` prints nature's counter-play on the plan's tokens");
+            if let Some(ev) = evidence {
+                d = d.note(format!("nature wins with a counter-play of {} rules", ev.rules));
+            }
+            if let Some(span) = p.plan.origin.span {
+                d = d.at(span, "this plan");
+            }
+            session.report([d]);
+            return None;
+        }
+        Ok(Decision::Decided { evidence, .. }) => evidence?.strategy,
+    };
+    let (net, query, bound) = match &optimal {
+        Some((b, n, q)) => (n, q, Some(*b)),
+        None => (&net, &query, None),
+    };
+    let (model, ctl) =
+        match crate::exec::zone_controller(net, query, strategy, &p.plan, domain, args.resolution) {
+            Ok(x) => x,
+            Err(d) if d.code == "E1002" => {
+                session.report([d]);
+                return None;
+            }
+            Err(d) => return internal(session, d),
+        };
+    let sim = SimOptions { runs: args.runs, seed: args.seed, nature: args.nature.mode() };
+    match simulate::simulate(ctl, &model, &sim) {
+        Ok(report) => {
+            print_report(&args, &model, &report, bound);
+            draw(&args, &p.plan, &model, &report, session);
+            None
+        }
+        Err(d) => internal(session, d),
+    }
+}
+
+/// `--controller stnu`: the dispatcher of the plan's STNU.
+fn run_dispatcher(
+    args: &Args,
+    plan: &crate::ir::Plan,
+    domain: Option<&crate::ir::Domain>,
+    session: &mut Session,
+) -> Option<ExitCode> {
+    use crate::exec::dispatch::{Stnu, stnu_controller};
+    let Some(domain) = domain else {
+        session.report([Diagnostic::error("E1002", "the STNU dispatcher needs the plan's domain")]);
+        return None;
+    };
+    if args.objective == super::solve::ObjectiveArg::Time {
+        session.report([Diagnostic::error(
+            "E1008",
+            "`--objective time` runs a time-optimal zone strategy; the STNU dispatcher has none",
+        )
+        .help("use `--controller zones` with `--objective time`")]);
+        return None;
+    }
+    let (ctl, controllable) = match stnu_controller(plan, domain, &args.lowering.options(), args.resolution) {
+        Stnu::Controller(c, k) => (c, k),
+        Stnu::NotControllable(d) => {
+            session.report([d]);
+            return None;
+        }
+        Stnu::NotStnu(reasons) => {
+            session.report(reasons);
+            return None;
+        }
+    };
+    let model = crate::exec::plan_model(plan, Some(domain), &controllable, args.resolution);
+    let sim = SimOptions { runs: args.runs, seed: args.seed, nature: args.nature.mode() };
+    match simulate::simulate(ctl, &model, &sim) {
+        Ok(report) => {
+            print_report(args, &model, &report, None);
+            draw(args, plan, &model, &report, session);
+            None
+        }
+        Err(d) => internal(session, d),
+    }
+}
+
+/// `--gantt`: the plan with the runs' ends.
+fn draw(args: &Args, plan: &crate::ir::Plan, model: &PlanModel, report: &Report, session: &mut Session) {
+    let nature = model.tokens.iter().map(|t| !t.controllable).collect();
+    let runs = report
+        .runs
+        .iter()
+        .map(|r| r.trace.iter().map(|e| (e.token, model.units(e.time))).collect())
+        .collect();
+    args.gantt.write(session, plan, nature, runs, &args.files);
+}
+
+fn internal(session: &mut Session, d: Diagnostic) -> Option<ExitCode> {
+    let code3 = matches!(d.code.as_str(), "E0606" | "E1003" | "E1004" | "E1007");
+    session.report([d]);
+    code3.then(|| {
+        session.flush();
+        ExitCode::from(3)
+    })
+}
+
+/// `println!` that ignores a closed stdout.
+macro_rules! out {
+    ($($t:tt)*) => {{
+        use std::io::Write;
+        let _ = writeln!(std::io::stdout().lock(), $($t)*);
+    }};
+}
+
+/// Prints the runs; `bound` is the time-optimal controller's worst-case time to the goal.
+fn print_report(args: &Args, model: &PlanModel, report: &Report, bound: Option<i64>) {
+    let trace_json = |r: &simulate::Run| -> Vec<serde_json::Value> {
+        r.trace
+            .iter()
+            .map(|e| {
+                serde_json::json!({"time": model.units(e.time), "token": model.tokens[e.token].name, "by": e.by})
+            })
+            .collect()
+    };
+    match args.format {
+        super::solve::Format::Json => {
+            let runs: Vec<serde_json::Value> = report
+                .runs
+                .iter()
+                .map(|r| serde_json::json!({"completion": r.completion, "trace": trace_json(r)}))
+                .collect();
+            out!(
+                "{}",
+                serde_json::json!({"nature": args.nature.mode(), "seed": args.seed,
+                    "resolution": args.resolution, "time_bound": bound, "runs": runs,
+                    "summary": report.summary})
+            );
+        }
+        super::solve::Format::Human => {
+            for (i, r) in report.runs.iter().enumerate() {
+                out!("run {}: completed at {}", i + 1, r.completion);
+                if args.trace {
+                    let events: Vec<String> = r
+                        .trace
+                        .iter()
+                        .map(|e| {
+                            let who = if e.by == Who::Nature { " (nature)" } else { "" };
+                            format!("{} {}{who}", model.units(e.time), model.tokens[e.token].name)
+                        })
+                        .collect();
+                    out!("  {}", events.join(", "));
+                }
+            }
+            if let Some(b) = bound {
+                out!("time-optimal controller: worst-case time to the goal {b}");
+            }
+            let s = &report.summary;
+            out!(
+                "{} runs, every constraint met: completion mean {:.2} ± {:.2} (variance), min {}, max {}",
+                s.runs, s.mean, s.variance, s.min, s.max
+            );
+        }
+    }
+}
