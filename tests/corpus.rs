@@ -82,8 +82,9 @@ fn cases(corpus: &Path) -> Vec<Case> {
 /// The plans: the hand-written examples have no domain and are checked alone
 /// (`Errore` names a token that does not exist); the GOAC plans are built with the
 /// 2-picture, 20 s flexibility domain, whose durations they fit. Four of the five are
-/// inconsistent as written (a token listed among others on RobotBase must last 111 but
-/// sits between two tokens that MEETS joins): E0401, with the cycle.
+/// malformed as written: RobotBase token 0 (an `At` outside the timeline's MEETS
+/// chain) must overlap the chain, E0331. The grid plans are built with their own
+/// domains (see [`grid_cases`]).
 fn plan_cases(corpus: &Path) -> Vec<Case> {
     let plans = corpus.join("platinum/plans");
     let mut cases = Vec::new();
@@ -97,6 +98,11 @@ fn plan_cases(corpus: &Path) -> Vec<Case> {
             let args: &[&str] = &["--encoding", "plan2tiga"];
             let check = Check::Solves { args, verdict: "controllable" };
             cases.push(Case { name: format!("{name} solve"), files: vec![p.clone()], check });
+            // The paper encoding of the plan alone (the default): nature's tokens last
+            // what their durations allow, the rest of what the plan says of them is
+            // checked.
+            let check = Check::Solves { args: &[], verdict: alone_verdict(&name) };
+            cases.push(Case { name: format!("{name} solve alone"), files: vec![p.clone()], check });
         }
         cases.push(Case { name, files: vec![p], check: Check::Cli(expect) });
     }
@@ -106,7 +112,7 @@ fn plan_cases(corpus: &Path) -> Vec<Case> {
         let expect = if name.starts_with("20160524_180149") {
             Expect::Builds
         } else {
-            Expect::Fails("E0401")
+            Expect::Fails("E0331")
         };
         let files = vec![domain.clone(), p];
         if matches!(expect, Expect::Builds) {
@@ -114,7 +120,67 @@ fn plan_cases(corpus: &Path) -> Vec<Case> {
         }
         cases.push(Case { name, files, check: Check::Cli(expect) });
     }
+    cases.extend(grid_cases(corpus));
     cases
+}
+
+/// The grid cells that the zone solver decides within the state bound, with the
+/// verdict (docs/plans.md has the measurements of every cell). With the paper's
+/// uncontrollable activities: one picture with no flexibility is controllable; with
+/// 10 s or 20 s, a Communicating that nature stretches can end after the visibility
+/// window closes.
+const GRID_VERDICTS: &[(&str, &str)] =
+    &[("goac_1p_1w_0f.plan", "controllable"), ("goac_1p_1w_10f.plan", "not controllable")];
+
+/// The 15 grid plans, as PLATINUm wrote them (the observation's only token and, for 2+
+/// pictures, the mission's first token start after 0), each built over the domain it
+/// was planned with; the cells of [`GRID_VERDICTS`] solved too.
+fn grid_cases(corpus: &Path) -> Vec<Case> {
+    let plans = corpus.join("platinum/plans/grid");
+    let mut cases = Vec::new();
+    for p in files_in(&plans, "plan") {
+        let name = file_name(&p);
+        let Some((n, f)) = name
+            .strip_prefix("goac_")
+            .and_then(|r| r.strip_suffix("f.plan"))
+            .and_then(|r| r.split_once("p_1w_"))
+        else {
+            continue;
+        };
+        let dom = format!("platinum/goac/dom/GOAC-Domain-PM3-controll{n}_{f}flex.ddl");
+        let files = vec![corpus.join(dom), p.clone()];
+        if let Some((_, verdict)) = GRID_VERDICTS.iter().find(|(c, _)| *c == name) {
+            let args: &[&str] = &["--uncontrollable", PAPER_UNCONTROLLABLE];
+            let check = Check::Solves { args, verdict };
+            cases.push(Case { name: format!("{name} solve"), files: files.clone(), check });
+        }
+        cases.push(Case { name, files, check: Check::Cli(Expect::Builds) });
+    }
+    cases
+}
+
+/// The verdict of an example plan alone under the paper encoding, checked by hand:
+/// - `nonDC`, `bug`: `pm 2` (comm) must start within the window `gv 2`
+///   (`start_before_start`), but `pm 1` (nature's earth, 10 to 20) may end at 10 and
+///   the observed `gv 1` (not_visible, 10 to 40) at 40: the window opens after comm
+///   has started. Not controllable (under plan2tiga the requirement is a guard of
+///   nature's own edge, so nature is made to keep it);
+/// - `observation`: `prima 1 meets seconda 2` relates two observed tokens whose
+///   ends nature picks apart in [50, 80]; the file's comment says the environment
+///   can break it. Not controllable;
+/// - `plan-paper`, `plan-paper-con-abbrev`: the controller ends `pm 7` (earth) in
+///   [240, 250] when the window `gv 4` has ended (by 250), so the contingent comm
+///   (30 to 50) ends by 300 inside `gv 5` (ending in [300, 320]), and `pm 5`'s end
+///   at 200 keeps `pm 5 before [0, 50] pm 8`. Controllable;
+/// - `sample-plan`, `non-alloc`: the same schedule, the unallocated intervals the
+///   controller's. Controllable;
+/// - `simple-non-alloc`, `token2process`: the controller's tokens only, each relation
+///   met by some choice (`pm 1` at 10, the interval to 70..80). Controllable.
+fn alone_verdict(name: &str) -> &'static str {
+    match name {
+        "nonDC.plan" | "bug.plan" | "observation.plan" => "not controllable",
+        _ => "controllable",
+    }
 }
 
 /// The consistent GOAC plan solved as planned (only the visibility window is

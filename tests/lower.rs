@@ -2,6 +2,7 @@
 //! plan), and the plan2tiga encoding against the translator's own `.xta` outputs.
 
 mod builders;
+mod syncs;
 
 use builders::*;
 use tgac::ir::TokenPoint::Zero;
@@ -129,10 +130,11 @@ fn lowering_codes() {
     let mut p = stnu_plan("x", 2);
     p.timelines[0].tokens[1].value = "Flying".into();
     assert!(codes(&p, &plain).contains(&"E0502".into()));
+    // E0503 is no longer emitted: an unallocated token lowers (see `unallocated_intervals`)
     let mut p = stnu_plan("x", 2);
     p.timelines[0].tokens[1].value.clear();
     p.timelines[0].tokens[1].unallocated = true;
-    assert!(codes(&p, &plain).contains(&"E0503".into()));
+    assert!(codes(&p, &plain).is_empty());
     let mut p = stnu_plan("x", 2);
     p.timelines[0].tokens[0].value = "Done".into();
     p.timelines[0].tokens[1].value = "Busy".into();
@@ -150,11 +152,11 @@ fn lowering_codes() {
     let bad = Options { uncontrollable: vec!["Nope".into()], ..Options::default() };
     assert!(codes(&stnu_plan("x", 2), &bad).contains(&"E0512".into()));
     let (_, diags) = lower::lower(Some(&rover::rover_domain()), &rover::rover_plan(1, 1), &plain);
-    assert!(diags.iter().any(|x| x.code == "W0508"), "{diags:?}");
+    assert!(diags.iter().all(|x| x.code != "W0508"), "{diags:?}");
     assert!(!tgac::diagnostic::has_errors(&diags));
     for code in [
         "E0501", "E0502", "E0503", "E0504", "E0505", "E0506", "E0507", "W0508", "E0510", "E0511",
-        "E0512", "E0513",
+        "E0512", "E0513", "E0520", "E0521", "E0522", "E0523", "E0524", "W0520",
     ] {
         assert!(tgac::diagnostic::lookup(code).is_some(), "{code} registered");
     }
@@ -390,10 +392,13 @@ fn goac_consistent_plan_needs_few_clocks() {
     let (d, p) = load(&domain, &plan).unwrap_or_else(|e| panic!("{e:#?}"));
     let net = paper(&d, &p);
     assert!(net.clocks.len() <= 12, "{} clocks", net.clocks.len());
-    // the first tokens' durations equal their ends: no duration invariant is left there
-    let plan_rb = net.find_automaton("Plan_RobotBase").expect("Plan_RobotBase");
-    let first = &net.automata[plan_rb].locations[0];
-    assert!(first.invariant.is_empty(), "{:?}", first.invariant);
+    // the plan writes its joins (MEETS), so RobotBase's first token may start after 0:
+    // an unallocated interval comes first, bounded by the latest start the relations
+    // allow; the first token's duration equals its end: no duration invariant is left
+    let plan_rb = &net.automata[net.find_automaton("Plan_RobotBase").expect("Plan_RobotBase")];
+    assert!(plan_rb.locations[0].name.starts_with("t0_gap"), "{}", plan_rb.locations[0].name);
+    let first = &plan_rb.locations[1];
+    assert!(first.invariant.iter().all(|b| b.clock == 0), "{:?}", first.invariant);
 }
 
 /// PLATINUm's exporter writes ground values as `Value-p1-p2`; the lowering reads them
@@ -621,7 +626,16 @@ fn a_released_trigger_is_not_checked_against_its_synchronization() {
         &[V("Visible", iv(1, INF), false, &["None"]), V("None", iv(1, INF), false, &["Visible"])],
     ));
     let body = SyncBody {
-        targets: vec![SyncTarget { var: "w".into(), sv: 2, value: 0, flag: None, origin: o("w") }],
+        trigger_args: Vec::new(),
+        constraints: Vec::new(),
+        targets: vec![SyncTarget {
+            var: "w".into(),
+            sv: 2,
+            value: 0,
+            flag: None,
+            args: Vec::new(),
+            origin: o("w"),
+        }],
         relations: vec![during_rel()],
         origin: o("body"),
     };
@@ -648,4 +662,69 @@ fn during_rel() -> tgac::ir::Relation {
         Some(1),
         vec![pc(Start(1), Start(0), iv(0, None)), pc(End(0), End(1), iv(0, None))],
     )
+}
+
+/// A PLATINUm plan over the STNU domain whose `Work` timeline starts late: `c` (nature's
+/// `Busy`, [1, 3]) must start when `b` ends, at 2 (`BEFORE [0, 0]`), so an unallocated
+/// interval of the controller's lies before it. `END` is `c`'s end bound.
+fn late_work(end: &str) -> String {
+    format!(
+        "horizon = 10
+plan {{
+  timelines {{
+    Work {{ token 1 uncontrollable {{ Busy {end} [1, 3] }} token 2 {{ Done [10, 10] [0, 10] }} }}
+    Exec {{ token 1 {{ Wait [2, 2] [2, 2] }} token 2 {{ Fired [10, 10] [0, 10] }} }}
+  }}
+  relations {{
+    Work 1 MEETS Work 2
+    Exec 1 MEETS Exec 2
+    Exec 1 BEFORE [0, 0] Work 1
+  }}
+}}"
+    )
+}
+
+/// Unallocated intervals in both encodings, each case checked by hand:
+/// - `c` may end in [3, 5]: it starts at 2 and nature takes 1 to 3: controllable;
+/// - `c` must end in [3, 4]: nature may take 3 and end at 5: not controllable in the
+///   paper encoding (nature's bounds are requirements there); the plan2tiga encoding,
+///   which makes them guards of nature's own edges, builds it too;
+/// - an explicit `unallocated` token between two values lowers in the paper encoding
+///   (E0503 before): the controller ends the gap in [4, 6], then `Done`.
+#[test]
+fn unallocated_intervals() {
+    use tgac::solver::game::Verdict;
+    let d = stnu_domain();
+    let read = |text: &str| {
+        let (p, diags) = tgac::plan::read_platinum(
+            tgac::source::FileId(0),
+            text,
+            &tgac::sema::standard_library().0,
+        );
+        assert!(!tgac::diagnostic::has_errors(&diags), "{diags:#?}");
+        let p = p.expect("a plan");
+        assert!(tgac::plan::check(&p, &d).is_empty(), "{:#?}", tgac::plan::check(&p, &d));
+        p
+    };
+    let wide = read(&late_work("[3, 5]"));
+    assert!(!wide.timelines[0].tokens[0].joined, "Work's first token starts late");
+    let net = paper(&d, &wide);
+    assert!(net.automata.iter().any(|a| a.locations.iter().any(|l| l.name.starts_with("t0_gap"))));
+    assert_eq!(verdict(&net), Verdict::Controllable);
+    let narrow = read(&late_work("[3, 4]"));
+    assert_eq!(verdict(&paper(&d, &narrow)), Verdict::NotControllable);
+    let opts = Options { encoding: Encoding::Plan2tiga, ..Options::default() };
+    let (t2p, diags) = lower::lower(Some(&d), &narrow, &opts);
+    assert!(!tgac::diagnostic::has_errors(&diags), "{diags:#?}");
+    let t2p = t2p.expect("plan2tiga network");
+    let work = t2p.automata.iter().find(|a| a.name == "Work").expect("Work's process");
+    let names: Vec<&str> = work.locations.iter().map(|l| l.name.as_str()).collect();
+    assert_eq!(names, ["start", "Workgap_1", "Work1", "Work2", "finish"]);
+    let explicit = read(
+        "horizon = 10
+plan { timelines {
+  Work { token 1 uncontrollable { Busy [1, 3] [1, 3] } unallocated 2 { [4, 6] } token 3 { Done [10, 10] [0, 10] } }
+  Exec { token 1 { Wait [2, 2] [2, 2] } token 2 { Fired [10, 10] [0, 10] } } } }",
+    );
+    assert_eq!(verdict(&paper(&d, &explicit)), Verdict::Controllable);
 }

@@ -21,11 +21,15 @@ pub enum FileKind {
     Language,
     Platinum,
     Network,
+    /// The CSTNU Tool's GraphML STNU.
+    Stnu,
 }
 
 pub fn kind_of(text: &str) -> FileKind {
     if plan::is_platinum(text) {
         FileKind::Platinum
+    } else if crate::stnu::graphml::is_graphml(text) {
+        FileKind::Stnu
     } else if text.trim_start().starts_with('{') {
         FileKind::Network
     } else {
@@ -50,6 +54,8 @@ pub struct Loaded {
     pub plans: Vec<LoadedPlan>,
     /// Files given that hold networks (only `solve` reads them).
     pub networks: Vec<FileId>,
+    /// Files given that hold GraphML STNUs (only `solve` reads them).
+    pub stnus: Vec<FileId>,
 }
 
 /// Reads, parses and checks every file; reports all diagnostics into `session`.
@@ -73,6 +79,7 @@ pub fn load_sources(files: &[FileId], session: &mut Session) -> Loaded {
         match kind_of(text) {
             FileKind::Platinum => platinum.push(id),
             FileKind::Network => loaded.networks.push(id),
+            FileKind::Stnu => loaded.stnus.push(id),
             FileKind::Language => {
                 let (tree, diags) = syntax::parse(id, text);
                 session.report(diags);
@@ -82,7 +89,8 @@ pub fn load_sources(files: &[FileId], session: &mut Session) -> Loaded {
     }
     let unit_plans = check_language(&parsed, session, &mut loaded);
     loaded.domains = vec![None; loaded.hirs.len()];
-    for plan in unit_plans {
+    for mut plan in unit_plans {
+        session.report(plan::read_timelines(&mut plan));
         add_plan(plan, session, &mut loaded);
     }
     for id in platinum {
@@ -112,10 +120,7 @@ pub fn empty_file(id: FileId, text: &str) -> Option<Diagnostic> {
 fn read_all(paths: &[PathBuf], session: &mut Session) -> Vec<FileId> {
     let mut ids = Vec::new();
     for path in paths {
-        match super::io::read_source(&mut session.sources, path) {
-            Ok(id) => ids.push(id),
-            Err(d) => session.report([d]),
-        }
+        ids.extend(super::io::read_source(session, path));
     }
     ids
 }
@@ -178,7 +183,7 @@ fn ground_domain<'a>(
 }
 
 /// The one plan of a run, with its grounded domain, as `build`, `solve` and `dump`
-/// need it. Without `needs_domain` (the plan2tiga encoding) a plan given with no
+/// need it. Without `needs_domain` (both encodings lower a plan alone) a plan given with no
 /// domain at all has none; a domain that was given must serve the plan. Reports a
 /// usage-style diagnostic when there is no plan, several, or no usable domain.
 pub fn single_plan(
@@ -192,7 +197,7 @@ pub fn single_plan(
         )
         .help(
             "give one domain (.ddl) and one plan (tgac PLAN unit or PLATINUm plan text), or a \
-             PLATINUm plan alone with `--encoding plan2tiga`",
+             plan alone",
         ));
     };
     let domain = p.domain.and_then(|i| loaded.domains[i].as_ref());
@@ -203,7 +208,7 @@ pub fn single_plan(
             .at(p.plan.origin.span.unwrap_or_default(), "this plan")
             .help(
                 "give the domain's .ddl file too (a PLATINUm plan uses the only domain given), \
-                 or use `--encoding plan2tiga`, which needs none",
+                 or give the plan alone (its domain is then read from the plan)",
             ));
     }
     Ok((domain, p))

@@ -16,12 +16,18 @@ use std::process::ExitCode;
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
-    /// `NET.json`, `DOMAIN.ddl PLAN`, or `PLAN` alone with `--encoding plan2tiga`.
+    /// `NET.json`, `DOMAIN.ddl PLAN`, or `PLAN` alone.
     #[arg(required = true)]
     pub files: Vec<PathBuf>,
     /// Which query of the network to solve (1 = the first).
     #[arg(long, default_value_t = 1)]
     pub query: usize,
+    /// UPPAAL models: solve every query, in order.
+    #[arg(long)]
+    pub all_queries: bool,
+    /// UPPAAL XTA models: the query file (default: `MODEL.q` beside the model).
+    #[arg(long, value_name = "FILE")]
+    pub queries: Option<PathBuf>,
     /// Output of the verdict and statistics.
     #[arg(long, value_enum, default_value_t = Format::Human)]
     pub format: Format,
@@ -37,8 +43,14 @@ pub struct Args {
     /// Which game algorithm.
     #[arg(long, value_enum, default_value_t = AlgorithmArg::Auto)]
     pub algorithm: AlgorithmArg,
+    /// `control`: decide the query; `time`: also minimise the worst-case time to
+    /// its goal (reachability queries; UPPAAL-TIGA's `control_t*`), on zones.
+    #[arg(long, value_enum, default_value_t = ObjectiveArg::Control)]
+    pub objective: ObjectiveArg,
     #[command(flatten)]
     pub lowering: super::build::LowerArgs,
+    #[command(flatten)]
+    pub gantt: super::picture::GanttArgs,
 }
 
 #[derive(Copy, Clone, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -49,17 +61,30 @@ pub enum AlgorithmArg {
     OnTheFly,
     /// One exact evaluation per discrete state, successors first (acyclic graphs only)
     Backward,
+    /// The exact STNU path (Morris 2014 and a dispatcher); fails with the reason when
+    /// the plan is not an STNU
+    Stnu,
+    /// Zones even when the plan is an STNU (`auto` among the zone algorithms)
+    Zones,
 }
 
 impl AlgorithmArg {
-    fn algorithm(self) -> solver::game::Algorithm {
+    pub fn algorithm(self) -> solver::game::Algorithm {
         use solver::game::Algorithm;
         match self {
-            AlgorithmArg::Auto => Algorithm::Auto,
+            AlgorithmArg::Auto | AlgorithmArg::Zones | AlgorithmArg::Stnu => Algorithm::Auto,
             AlgorithmArg::OnTheFly => Algorithm::OnTheFly,
             AlgorithmArg::Backward => Algorithm::Backward,
         }
     }
+}
+
+#[derive(Copy, Clone, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum ObjectiveArg {
+    /// Any winning strategy
+    Control,
+    /// A strategy that minimises the worst-case time to the goal
+    Time,
 }
 
 #[derive(Copy, Clone, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -78,7 +103,28 @@ macro_rules! out {
 
 /// Runs the command; `Some(code)` overrides the session's exit code.
 pub fn run(args: Args, session: &mut Session) -> Option<ExitCode> {
-    let net = load_network(&args.files, &args.lowering.options(), session)?;
+    if super::uppaal::is_uppaal(&args.files) {
+        return run_uppaal(args, session);
+    }
+    if !(1..=2).contains(&args.files.len()) {
+        session.report([unsupported()]);
+        return None;
+    }
+    let loaded = super::load::load(&args.files, session);
+    if session.has_errors() {
+        return None;
+    }
+    let time = args.objective == ObjectiveArg::Time;
+    if loaded.plans.len() == 1 {
+        gantt(&args, &loaded, session);
+    } else if args.gantt.gantt.is_some() {
+        session.report([Diagnostic::warning("W1001", "--gantt draws a plan; a network file has none")]);
+    }
+    // The time objective is solved on zones.
+    if !time && let Some(done) = super::solve_stnu::run(&args, &loaded, session) {
+        return done;
+    }
+    let net = network_of(&loaded, args.files.len(), &args.lowering.options(), session)?;
     let query = match pick_query(&net, args.query) {
         Ok(q) => q.clone(),
         Err(d) => {
@@ -94,6 +140,33 @@ pub fn run(args: Args, session: &mut Session) -> Option<ExitCode> {
     if tty && session.error_format == ErrorFormat::Human {
         opts.progress = Some(&mut hook);
     }
+    if time {
+        let target = match loaded.plans.as_slice() {
+            [p] => crate::exec::makespan_target(&net, &p.plan).ok(),
+            _ => None,
+        };
+        let outcome = solver::optimal::time_optimal(&net, &query, target.as_ref(), &mut opts);
+        progress.clear();
+        return match outcome {
+            Ok(solver::optimal::TimeOutcome::Plain(d)) => report(&args, &d, None, session),
+            Ok(solver::optimal::TimeOutcome::Optimal { bound, evidence: ev, stats, solves, .. }) => {
+                let d = Decision::Decided {
+                    verdict: Verdict::Controllable,
+                    stats,
+                    evidence: evidence.then_some(ev),
+                };
+                report(&args, &d, Some((bound, solves)), session)
+            }
+            Err(d) => {
+                let internal = d.code == "E0606" || d.code == "E0632";
+                session.report([d]);
+                internal.then(|| {
+                    session.flush();
+                    ExitCode::from(3)
+                })
+            }
+        };
+    }
     let decision = solver::decide(&net, &query, &mut opts, evidence);
     progress.clear();
     let decision = match decision {
@@ -107,10 +180,48 @@ pub fn run(args: Args, session: &mut Session) -> Option<ExitCode> {
             });
         }
     };
-    report(&args, &decision, session)
+    report(&args, &decision, None, session)
 }
 
-fn report(args: &Args, decision: &Decision, session: &mut Session) -> Option<ExitCode> {
+/// `--gantt`: the plan's chart, nature's tokens as the lowering makes them.
+fn gantt(args: &Args, loaded: &super::load::Loaded, session: &mut Session) {
+    if args.gantt.gantt.is_none() {
+        return;
+    }
+    let Ok((domain, p)) = super::load::single_plan(loaded, false) else { return };
+    let (net, _) = crate::ta::lower::lower(domain, &p.plan, &args.lowering.options());
+    let edges = net.as_ref().and_then(|n| crate::exec::zone::token_edges(n, &p.plan).ok());
+    let nature = match (&net, edges) {
+        (Some(net), Some(edges)) => {
+            let n = p.plan.tokens().count();
+            crate::exec::zone::controllable_tokens(net, &edges, n).iter().map(|c| !c).collect()
+        }
+        _ => super::picture::nature_of(&p.plan, domain),
+    };
+    args.gantt.write(session, &p.plan, nature, Vec::new(), &args.files);
+}
+
+/// An UPPAAL model: verifytga's answers (see [`super::uppaal`]).
+fn run_uppaal(args: Args, session: &mut Session) -> Option<ExitCode> {
+    let mut progress = Progress::new();
+    let mut hook = |s: &Stats| progress.show(s);
+    let tty = std::io::stderr().is_terminal();
+    let mut opts: Options = args.limits.options(args.algorithm.algorithm());
+    if tty && session.error_format == ErrorFormat::Human {
+        opts.progress = Some(&mut hook);
+    }
+    let code = super::uppaal::run(args, session, &mut opts);
+    progress.clear();
+    code
+}
+
+/// Prints the decision; `optimum` is the time-optimal bound and the number of games solved.
+fn report(
+    args: &Args,
+    decision: &Decision,
+    optimum: Option<(i64, usize)>,
+    session: &mut Session,
+) -> Option<ExitCode> {
     let peak = solver::game::memory_kib("VmHWM:");
     match decision {
         Decision::Unknown { limit, stats } => {
@@ -134,7 +245,8 @@ fn report(args: &Args, decision: &Decision, session: &mut Session) -> Option<Exi
                 let bytes = if path.extension().is_some_and(|e| e == "json") {
                     serde_json::to_string_pretty(&ev.json).unwrap_or_default() + "\n"
                 } else {
-                    ev.text.clone()
+                    let sat = *verdict == Verdict::Controllable;
+                    crate::uppaal::verdict_lines(args.query, args.query, sat) + &ev.text
                 };
                 if let Err(d) = super::io::write_atomic(path, bytes.as_bytes(), &args.files) {
                     session.report([d]);
@@ -143,6 +255,9 @@ fn report(args: &Args, decision: &Decision, session: &mut Session) -> Option<Exi
             match args.format {
                 Format::Human => {
                     out!("{}", verdict.text());
+                    if let Some((t, n)) = optimum {
+                        out!("  worst-case time to the goal: {t} (time-optimal; {n} games solved)");
+                    }
                     print_stats(stats, peak);
                     if let (true, Some(ev)) = (args.explain, evidence) {
                         let head = match verdict {
@@ -163,6 +278,10 @@ fn report(args: &Args, decision: &Decision, session: &mut Session) -> Option<Exi
                         "seconds": stats.seconds,
                         "peak_memory_kib": peak,
                     });
+                    if let Some((t, n)) = optimum {
+                        v["time_bound"] = t.into();
+                        v["games_solved"] = n.into();
+                    }
                     if let Some(ev) = evidence {
                         v["evidence"] = serde_json::json!({"player": ev.player, "rules": ev.rules});
                         if let Some(p) = &args.strategy {
@@ -190,8 +309,7 @@ fn print_stats(s: &Stats, peak_kib: Option<u64>) {
 }
 
 /// The network to solve: `NET.json` read as written by `tgac build --emit json`,
-/// `DOMAIN.ddl PLAN` checked and lowered, or `PLAN` alone lowered with the plan2tiga
-/// encoding. Problems are reported into the session.
+/// `DOMAIN.ddl PLAN` checked and lowered, or `PLAN` alone lowered without a domain. Problems are reported into the session.
 pub fn load_network(
     files: &[PathBuf],
     lowering: &crate::ta::lower::Options,
@@ -205,8 +323,22 @@ pub fn load_network(
     if session.has_errors() {
         return None;
     }
-    match (loaded.networks.as_slice(), files.len()) {
-        ([], _) => super::build::lower_loaded(session, &loaded, lowering).map(|(net, _)| net),
+    network_of(&loaded, files.len(), lowering, session)
+}
+
+/// The network of loaded inputs (see [`load_network`]).
+fn network_of(
+    loaded: &super::load::Loaded,
+    files: usize,
+    lowering: &crate::ta::lower::Options,
+    session: &mut Session,
+) -> Option<Network> {
+    if !loaded.stnus.is_empty() {
+        session.report([unsupported()]);
+        return None;
+    }
+    match (loaded.networks.as_slice(), files) {
+        ([], _) => super::build::lower_loaded(session, loaded, lowering).map(|(net, _)| net),
         ([net], 1) => crate::export::json::read_json(&session.sources.get(*net).text)
             .map_err(|d| session.report([d]))
             .ok(),
@@ -217,10 +349,10 @@ pub fn load_network(
     }
 }
 
-fn unsupported() -> Diagnostic {
+pub(super) fn unsupported() -> Diagnostic {
     Diagnostic::error(
         "E0609",
-        "`tgac solve` takes a network `NET.json`, a domain and a plan, or a plan alone (plan2tiga)",
+        "`tgac solve` takes a network `NET.json`, an STNU `NET.stnu` (GraphML), a domain and a plan, or a plan alone",
     )
 }
 
@@ -233,6 +365,8 @@ fn pick_query(net: &Network, n: usize) -> Result<&Query, Diagnostic> {
     }
     Ok(&net.queries[n - 1])
 }
+
+pub use super::limits::default_memory;
 
 /// A one-line progress display on stderr for solves longer than a second.
 struct Progress {

@@ -134,11 +134,49 @@ pub struct Synchronization {
 
 #[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub struct SyncBody {
+    /// The trigger's arguments in this body (`VALUE GoingTo(?x, ?y)`).
+    #[serde(default)]
+    pub trigger_args: Vec<ParamArg>,
     /// Token variables; token 0 of [`TokenPoint`] is the trigger, token `i` is `targets[i - 1]`.
     pub targets: Vec<SyncTarget>,
     /// Relations as written, each with its reduction to point constraints.
     pub relations: Vec<Relation>,
+    /// Parameter constraints between the arguments (`?x1 = ?x2`, `?a < ?b + 2`).
+    #[serde(default)]
+    pub constraints: Vec<ParamConstraint>,
     pub origin: Origin,
+}
+
+/// An argument of a value in a synchronization: a variable, possibly bound inline
+/// (`?pan = 0`), or a constant.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum ParamArg {
+    Var { name: String, binding: Option<String> },
+    Const(String),
+}
+
+/// `sum(coef * var) + constant  op  0`, or an enumeration comparison written with
+/// symbols: `terms` name variables, `symbols` enumeration literals (then the
+/// constraint is `lhs op rhs` with one term or symbol on each side, `op` `=` or `!=`).
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct ParamConstraint {
+    /// Left side minus right side: `(coefficient, variable)`.
+    pub terms: Vec<(i64, String)>,
+    pub constant: i64,
+    /// Enumeration literals with their sign (+1 left, -1 right).
+    pub symbols: Vec<(i64, String)>,
+    pub op: ParamOp,
+    pub origin: Origin,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum ParamOp {
+    Eq,
+    Ne,
+    Lt,
+    Le,
+    Gt,
+    Ge,
 }
 
 #[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -148,6 +186,9 @@ pub struct SyncTarget {
     pub value: ValueId,
     /// `<!>`: must be a new token; `<?>`: must unify with an existing one; none: either.
     pub flag: Option<char>,
+    /// The value's arguments as written.
+    #[serde(default)]
+    pub args: Vec<ParamArg>,
     pub origin: Origin,
 }
 
@@ -329,8 +370,9 @@ pub struct PlanTimeline {
     pub origin: Origin,
 }
 
-/// A token: its value holds from the end of the previous token of its timeline
-/// (time 0 for the first) to its end.
+/// A token: its value holds from its start to its end. A *joined* token starts where
+/// the previous token of its timeline ends (time 0 for the first); before a token that
+/// is not joined an unallocated interval may lie, as long as the constraints allow.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Token {
     /// The id as written (PLATINUm numbers; tgac names).
@@ -345,7 +387,15 @@ pub struct Token {
     /// Stated in the plan: `Some(false)` for `uncontrollable`/`<u>`, `Some(true)` for `<c>`.
     pub controllable: Option<bool>,
     pub unallocated: bool,
+    /// Starts where the previous token of its timeline ends (time 0 for the first);
+    /// false: its start is a time point of its own, after that end (`plan::read_timelines`).
+    #[serde(default = "joined_by_default")]
+    pub joined: bool,
     pub origin: Origin,
+}
+
+fn joined_by_default() -> bool {
+    true
 }
 
 impl Plan {

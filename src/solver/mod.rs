@@ -9,6 +9,7 @@
 
 pub mod check;
 pub mod game;
+pub mod optimal;
 pub mod order;
 pub mod print;
 pub mod semantics;
@@ -30,6 +31,8 @@ pub struct Rendered {
     pub json: serde_json::Value,
     /// Explained through the origins of locations and edges.
     pub explained: String,
+    /// The strategy itself (for the executive, `exec`).
+    pub strategy: strategy::Strategy,
 }
 
 /// What a solve ends with.
@@ -69,6 +72,7 @@ pub fn decide(
             text: print::tiga_text(sys, &strat),
             json: print::json(sys, &strat),
             explained: print::explained(sys, &strat),
+            strategy: strat,
         })
     } else {
         None
@@ -111,10 +115,12 @@ hold, so the network has no initial state and no game can be played.",
     },
     CodeInfo {
         code: "E0604",
-        title: "clock guard on a broadcast receiver",
-        explanation: "An edge receiving on a broadcast channel has a clock guard. As in UPPAAL, \
-receivers of broadcast channels may only have data guards (whether a receiver takes part must \
-not depend on clocks). Move the clock condition to the sender or use a binary channel.",
+        title: "clock guard on a broadcast receiver or an urgent channel",
+        explanation: "An edge receiving on a broadcast channel, or synchronising on an urgent \
+channel, has a clock guard. As in UPPAAL, receivers of broadcast channels may only have data \
+guards (whether a receiver takes part must not depend on clocks), and so may edges of urgent \
+channels (whether time may pass must not depend on clocks). Move the clock condition elsewhere \
+or use a plain binary channel.",
     },
     CodeInfo {
         code: "E0605",
@@ -141,8 +147,7 @@ well-formed; this comes from a hand-written or edited JSON file.",
         code: "E0609",
         title: "unsupported solve input",
         explanation: "`tgac solve` takes one network file (`NET.json`), a domain and a plan \
-(`DOMAIN.ddl PLAN`), or a PLATINUm plan alone (`PLAN --encoding plan2tiga`). The files given are \
-none of these.",
+(`DOMAIN.ddl PLAN`), or a plan alone (`PLAN`, either encoding). The files given are none of these.",
     },
     CodeInfo {
         code: "E0610",
@@ -182,5 +187,29 @@ exploration. Raise the limit, or omit it.",
 `--max-memory MIB` (by default half of the machine's memory, at most 90% of what is available at \
 start), so the solve stopped before the machine ran out: no verdict (`unknown`, exit status 3), \
 with the statistics of the partial exploration. Raise the limit, or solve a smaller plan.",
+    },
+    CodeInfo {
+        code: "E0630",
+        title: "the time objective needs a reachability objective",
+        explanation: "`tgac solve --objective time` minimises the worst-case time to reach the goal \
+(UPPAAL-TIGA's `control_t*`), which exists only for reachability objectives: `control: A<> q` and \
+`control: A[ p U q ]`. Safety objectives (`A[] p`, `A[ p W q ]`) are won by staying safe forever; \
+they have no time to minimise. Solve them without `--objective time`.",
+    },
+    CodeInfo {
+        code: "E0631",
+        title: "no bound on the time to the goal",
+        explanation: "The controller wins the reachability game, but no strategy guarantees the goal \
+within 536,870,911 time units (the largest constant zones hold): the worst-case time is unbounded or \
+beyond that range. This happens when a loop lets plays last as long as nature likes while the \
+controller still wins in the end.",
+    },
+    CodeInfo {
+        code: "E0632",
+        title: "internal error: the time-optimal bound is not the worst play's",
+        explanation: "The time-optimal strategy of bound T is checked twice in closed loop: every \
+play reaches the goal by T, and not every play reaches it by T-1 (so the bound claimed is what the \
+worst play takes). The second check failed: the bisection stopped above the optimum, a bug of \
+tgac's solver. The exit status is 3.",
     },
 ];

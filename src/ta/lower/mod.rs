@@ -37,24 +37,34 @@ pub struct Options {
     pub uncontrollable: Vec<String>,
 }
 
-/// Lowers with the encoding of `opts`. The paper encoding needs the domain; the
-/// plan2tiga one uses it only for controllability when given.
+/// Lowers with the encoding of `opts`. Without a domain the paper encoding reads
+/// what it needs from the plan (`paper::lower_alone`); the plan2tiga one uses the
+/// domain only for controllability when given.
 pub fn lower(
     domain: Option<&Domain>,
     plan: &Plan,
     opts: &Options,
 ) -> (Option<Network>, Vec<Diagnostic>) {
+    let gapped;
+    let plan = if plan.tokens().all(|(_, t)| t.joined) {
+        plan
+    } else {
+        gapped = explicit_gaps(plan);
+        &gapped
+    };
     match (opts.encoding, domain) {
         (Encoding::Paper, Some(d)) => paper::lower(d, plan, opts),
-        (Encoding::Paper, None) => (
-            None,
-            vec![Diagnostic::error(
-                "E0501",
-                "the paper encoding needs a domain for the plan's timelines",
-            )],
-        ),
+        (Encoding::Paper, None) => paper::lower_alone(plan, opts),
         (Encoding::Plan2tiga, d) => plan2tiga::lower(d, plan, opts),
     }
+}
+
+/// The plan with an unallocated token in every unallocated interval the timeline
+/// reading left (`plan::with_gaps`), its end bounded by the tightened start of the
+/// token after it, so that both encodings see timelines of joined tokens.
+fn explicit_gaps(plan: &Plan) -> Plan {
+    let tight = crate::ir::stn::Stn::from_plan(plan, None, None).propagate().ok();
+    crate::plan::with_gaps(plan, tight.as_ref().map(|t| t.start.as_slice()))
 }
 
 /// The plan seen against its domain.
