@@ -153,12 +153,12 @@ fn clean_run(target: Target, loaded: &load::Loaded, session: &mut Session) -> bo
     }
 }
 
-/// Solves every query of `net` with evidence, within a few hundred states.
+/// Solves every query of `net` with evidence, within 100 states and 0.2 s (a fuzzer input must take under 2 s, strategy extraction and its check included).
 fn solve_bounded(net: &crate::ta::Network, session: &mut Session) {
     for query in &net.queries {
         let mut opts = Options {
-            max_states: Some(300),
-            timeout: Some(Duration::from_millis(500)),
+            max_states: Some(100),
+            timeout: Some(Duration::from_millis(200)),
             ..Options::default()
         };
         match solver::decide(net, query, &mut opts, true) {

@@ -25,8 +25,9 @@ pub fn lower(
     let mut diags = Vec::new();
     let hz = horizon(plan, domain);
     let mut net = Network { name: super::network_name(plan), ..Network::default() };
-    net.constants.push(Constant { name: "H".into(), value: 2 * hz });
-    let h = 2 * hz;
+    // saturating: a horizon near the 64-bit limit is refused by the solver (E0610)
+    let h = hz.saturating_mul(2);
+    net.constants.push(Constant { name: "H".into(), value: h });
     let plan_clock = net.add_clock("plan_clock", Origin::generated("absolute time of the plan"));
     // relation clocks: (from event, to event, bounds, clock)
     let mut rel = Vec::new();
