@@ -488,17 +488,16 @@ impl Elab {
         let t = inst.template;
         let mut scope = Scope { map: HashMap::new(), parent: Some(global.clone()) };
         for (p, a) in t.params.iter().zip(&inst.args) {
-            if let Sym::Place(Place::Const(v)) = a {
-                if let Some((lo, hi)) = self.range_of(&p.ty, &scope)?.filter(|_| !p.by_ref) {
-                    if *v < lo || *v > hi {
-                        return Err(self.err(
-                            "E0816",
-                            inst.span,
-                            format!("argument {v} of `{}` is outside [{lo},{hi}]", p.name),
-                            "argument",
-                        ));
-                    }
-                }
+            let range = if p.by_ref { None } else { self.range_of(&p.ty, &scope)? };
+            if let (Sym::Place(Place::Const(v)), Some((lo, hi))) = (a, range)
+                && (*v < lo || *v > hi)
+            {
+                return Err(self.err(
+                    "E0816",
+                    inst.span,
+                    format!("argument {v} of `{}` is outside [{lo},{hi}]", p.name),
+                    "argument",
+                ));
             }
             scope.map.insert(p.name.clone(), a.clone());
         }
@@ -1288,10 +1287,10 @@ impl<'a> Exec<'a> {
         if let Some(c) = clock(self, e) {
             return Ok(Some((c, None)));
         }
-        if let E::Binary(A::Sub, a, b, _) = e {
-            if let (Some(x), Some(y)) = (clock(self, a), clock(self, b)) {
-                return Ok(Some((x, Some(y))));
-            }
+        if let E::Binary(A::Sub, a, b, _) = e
+            && let (Some(x), Some(y)) = (clock(self, a), clock(self, b))
+        {
+            return Ok(Some((x, Some(y))));
         }
         Ok(None)
     }
@@ -1652,7 +1651,7 @@ impl<'a> Exec<'a> {
 
     /// The edge's effect: updates in an order where each reads the state as it was
     /// before the edge, and the clock resets.
-    fn finish(self, sp: Sp) -> R<(Vec<(ta::VarId, Expr)>, Vec<(ta::ClockId, i64)>)> {
+    fn finish(self, sp: Sp) -> R<Effect> {
         let mut pending: Vec<(ta::VarId, Expr)> =
             self.writes.into_iter().filter(|(v, e)| *e != Expr::Var(*v)).collect();
         let mut out = Vec::new();
@@ -1679,6 +1678,9 @@ impl<'a> Exec<'a> {
         Ok((out, self.resets.into_iter().map(|(c, k, _)| (c, k)).collect()))
     }
 }
+
+/// An edge's data updates (in order) and clock resets.
+type Effect = (Vec<(ta::VarId, Expr)>, Vec<(ta::ClockId, i64)>);
 
 fn flip(r: Rel) -> Rel {
     match r {

@@ -200,15 +200,9 @@ fn location(file: FileId, text: &str, l: &Node, index: usize) -> PResult<Loc> {
     for lab in l.children("label") {
         match lab.attr("kind") {
             Some("invariant") => invariant = opt_expr(file, text, lab.content)?,
-            Some(k @ ("exponentialrate" | "comments" | "testcodeEnter" | "testcodeExit")) => {
-                if k == "exponentialrate" && !blank(text, lab.content) {
-                    return Err(super::parse::refuse(
-                        file,
-                        lab.content,
-                        "E0804",
-                        "an exponential rate (a probability)",
-                    ));
-                }
+            Some("exponentialrate") if !blank(text, lab.content) => {
+                let what = "an exponential rate (a probability)";
+                return Err(super::parse::refuse(file, lab.content, "E0804", what));
             }
             _ => {}
         }

@@ -65,8 +65,7 @@ pub fn read_queries(file: FileId, text: &str) -> PResult<Vec<QueryText>> {
 }
 
 fn process(p: &mut Parser) -> PResult<Template> {
-    let start = p.expect_word("process").map(|_| ())?;
-    let _ = start;
+    p.expect_word("process")?;
     let (name, span) = p.name()?;
     p.expect(Tok::LParen)?;
     let params = if p.eat(Tok::RParen) {
@@ -141,7 +140,7 @@ fn find(p: &Parser, locs: &[Loc], name: &str, sp: Sp) -> PResult<usize> {
 
 fn transition(p: &mut Parser, locs: &[Loc], prev: &mut Option<usize>) -> PResult<Trans> {
     // `a -> b { ... }`, or `-> b { ... }` continuing from the previous source.
-    let source = if matches!(p.word(), Some(_)) {
+    let source = if p.word().is_some() {
         let (s, sp) = p.name()?;
         find(p, locs, &s, sp)?
     } else {
