@@ -112,8 +112,9 @@ docs/uppaal.md). It is refused rather than misread.",
     CodeInfo {
         code: "E0808",
         title: "time-optimal control queries are not available",
-        explanation: "`control_t*(...)` asks for a time-optimal strategy; this build's solver \
-decides reachability, safety and until objectives only. Use `control: A<> p`.",
+        explanation: "`control_t*(...)` asks for a time-optimal strategy. The UPPAAL reader does \
+not pass these queries on to the time-optimal solver (`solver::optimal`) yet; it refuses them \
+rather than solving them as plain reachability. Use `control: A<> p`.",
     },
     CodeInfo {
         code: "E0810",
