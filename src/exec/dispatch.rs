@@ -19,7 +19,8 @@ pub struct StnuController {
     pending: Vec<Point>,
 }
 
-/// What [`stnu_controller`] found.
+/// What [`stnu_controller`] found (made once per command: its size does not matter).
+#[allow(clippy::large_enum_variant)]
 pub enum Stnu {
     /// The controller, and whether each token's end is the controller's.
     Controller(StnuController, Vec<bool>),
@@ -103,7 +104,10 @@ impl Controller for StnuController {
                 self.pending.extend_from_slice(executed);
                 Ok(())
             }
-            Err(v) => Err(Diagnostic::error("E1005", format!("the dispatcher refuses the event: {}", v.message))),
+            Err(v) => Err(Diagnostic::error(
+                "E1005",
+                format!("the dispatcher refuses the event: {}", v.message),
+            )),
         }
     }
 

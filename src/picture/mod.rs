@@ -113,7 +113,8 @@ fn draw(
                 Rectangle::new([(lo, y + 0.22), (e.max(lo), y + 0.78)], dark.stroke_width(2)),
             ])?;
             let t = &tl.tokens[k];
-            let name = if nature(g) && !tl.external { format!("{} (u)", t.id) } else { t.id.clone() };
+            let name =
+                if nature(g) && !tl.external { format!("{} (u)", t.id) } else { t.id.clone() };
             let (bx, by) = chart.backend_coord(&(lo, y + 0.78));
             root.draw(&Text::new(name, (bx + 2, by - 15), ("sans-serif", 10)))?;
         }
@@ -146,7 +147,7 @@ fn draw(
     let legend = "bar: earliest to latest end; thin line: from the earliest start; blue: the \
                   controller's; orange (u): nature's; grey: observed; black ticks: ends in the runs";
     let (_, bottom) = chart.backend_coord(&(0.0, 0.0));
-    root.draw(&Text::new(legend, (12, bottom as i32 + 38), ("sans-serif", 11)))?;
+    root.draw(&Text::new(legend, (12, bottom + 38), ("sans-serif", 11)))?;
     Ok(())
 }
 
