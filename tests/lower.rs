@@ -2,6 +2,7 @@
 //! plan), and the plan2tiga encoding against the translator's own `.xta` outputs.
 
 mod builders;
+mod syncs;
 
 use builders::*;
 use tgac::ir::TokenPoint::Zero;
@@ -151,11 +152,11 @@ fn lowering_codes() {
     let bad = Options { uncontrollable: vec!["Nope".into()], ..Options::default() };
     assert!(codes(&stnu_plan("x", 2), &bad).contains(&"E0512".into()));
     let (_, diags) = lower::lower(Some(&rover::rover_domain()), &rover::rover_plan(1, 1), &plain);
-    assert!(diags.iter().any(|x| x.code == "W0508"), "{diags:?}");
+    assert!(diags.iter().all(|x| x.code != "W0508"), "{diags:?}");
     assert!(!tgac::diagnostic::has_errors(&diags));
     for code in [
         "E0501", "E0502", "E0503", "E0504", "E0505", "E0506", "E0507", "W0508", "E0510", "E0511",
-        "E0512", "E0513",
+        "E0512", "E0513", "E0520", "E0521", "E0522", "E0523", "E0524", "W0520",
     ] {
         assert!(tgac::diagnostic::lookup(code).is_some(), "{code} registered");
     }
@@ -164,7 +165,7 @@ fn lowering_codes() {
 #[test]
 fn build_rejects_unknown_formats() {
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_tgac"))
-        .args(["--error-format", "json", "build", "d.ddl", "p.plan", "--emit", "xml,svg"])
+        .args(["--error-format", "json", "build", "d.ddl", "p.plan", "--emit", "xml,bogus"])
         .output()
         .expect("runs");
     assert_eq!(out.status.code(), Some(1));
@@ -391,10 +392,13 @@ fn goac_consistent_plan_needs_few_clocks() {
     let (d, p) = load(&domain, &plan).unwrap_or_else(|e| panic!("{e:#?}"));
     let net = paper(&d, &p);
     assert!(net.clocks.len() <= 12, "{} clocks", net.clocks.len());
-    // the first tokens' durations equal their ends: no duration invariant is left there
-    let plan_rb = net.find_automaton("Plan_RobotBase").expect("Plan_RobotBase");
-    let first = &net.automata[plan_rb].locations[0];
-    assert!(first.invariant.is_empty(), "{:?}", first.invariant);
+    // the plan writes its joins (MEETS), so RobotBase's first token may start after 0:
+    // an unallocated interval comes first, bounded by the latest start the relations
+    // allow; the first token's duration equals its end: no duration invariant is left
+    let plan_rb = &net.automata[net.find_automaton("Plan_RobotBase").expect("Plan_RobotBase")];
+    assert!(plan_rb.locations[0].name.starts_with("t0_gap"), "{}", plan_rb.locations[0].name);
+    let first = &plan_rb.locations[1];
+    assert!(first.invariant.iter().all(|b| b.clock == 0), "{:?}", first.invariant);
 }
 
 /// PLATINUm's exporter writes ground values as `Value-p1-p2`; the lowering reads them
@@ -622,7 +626,16 @@ fn a_released_trigger_is_not_checked_against_its_synchronization() {
         &[V("Visible", iv(1, INF), false, &["None"]), V("None", iv(1, INF), false, &["Visible"])],
     ));
     let body = SyncBody {
-        targets: vec![SyncTarget { var: "w".into(), sv: 2, value: 0, flag: None, origin: o("w") }],
+        trigger_args: Vec::new(),
+        constraints: Vec::new(),
+        targets: vec![SyncTarget {
+            var: "w".into(),
+            sv: 2,
+            value: 0,
+            flag: None,
+            args: Vec::new(),
+            origin: o("w"),
+        }],
         relations: vec![during_rel()],
         origin: o("body"),
     };

@@ -105,10 +105,12 @@ hold, so the network has no initial state and no game can be played.",
     },
     CodeInfo {
         code: "E0604",
-        title: "clock guard on a broadcast receiver",
-        explanation: "An edge receiving on a broadcast channel has a clock guard. As in UPPAAL, \
-receivers of broadcast channels may only have data guards (whether a receiver takes part must \
-not depend on clocks). Move the clock condition to the sender or use a binary channel.",
+        title: "clock guard on a broadcast receiver or an urgent channel",
+        explanation: "An edge receiving on a broadcast channel, or synchronising on an urgent \
+channel, has a clock guard. As in UPPAAL, receivers of broadcast channels may only have data \
+guards (whether a receiver takes part must not depend on clocks), and so may edges of urgent \
+channels (whether time may pass must not depend on clocks). Move the clock condition elsewhere \
+or use a plain binary channel.",
     },
     CodeInfo {
         code: "E0605",
@@ -135,8 +137,7 @@ well-formed; this comes from a hand-written or edited JSON file.",
         code: "E0609",
         title: "unsupported solve input",
         explanation: "`tgac solve` takes one network file (`NET.json`), a domain and a plan \
-(`DOMAIN.ddl PLAN`), or a PLATINUm plan alone (`PLAN --encoding plan2tiga`). The files given are \
-none of these.",
+(`DOMAIN.ddl PLAN`), or a plan alone (`PLAN`, either encoding). The files given are none of these.",
     },
     CodeInfo {
         code: "E0610",
