@@ -147,7 +147,7 @@ fn draw(
     let legend = "bar: earliest to latest end; thin line: from the earliest start; blue: the \
                   controller's; orange (u): nature's; grey: observed; black ticks: ends in the runs";
     let (_, bottom) = chart.backend_coord(&(0.0, 0.0));
-    root.draw(&Text::new(legend, (12, bottom as i32 + 38), ("sans-serif", 11)))?;
+    root.draw(&Text::new(legend, (12, bottom + 38), ("sans-serif", 11)))?;
     Ok(())
 }
 

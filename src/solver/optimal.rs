@@ -25,7 +25,8 @@ use crate::ta::{Clock, ClockAtom, Network, Prop, Query, Rel};
 /// The largest bound tried before giving up (E0631): the zones' constant limit (E0610).
 pub const MAX_BOUND: i64 = (1 << 29) - 1;
 
-/// What a time-optimal solve ends with.
+/// What a time-optimal solve ends with (one per solve: its size does not matter).
+#[allow(clippy::large_enum_variant)]
 pub enum TimeOutcome {
     /// The least worst-case time to the goal, with the checked strategy of the
     /// game `goal ∧ t ≤ bound` on `net` (the network with the clock `t`).
