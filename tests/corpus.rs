@@ -119,17 +119,38 @@ fn plan_cases(corpus: &Path) -> Vec<Case> {
     cases
 }
 
-/// The grid cells that the zone solver decides within the state bound, with the
-/// verdict (docs/plans.md has the measurements of every cell). With the paper's
-/// uncontrollable activities: one picture with no flexibility is controllable; with
-/// 10 s or 20 s, a Communicating that nature stretches can end after the visibility
-/// window closes.
-const GRID_VERDICTS: &[(&str, &str)] =
-    &[("goac_1p_1w_0f.plan", "controllable"), ("goac_1p_1w_10f.plan", "not controllable")];
+/// The verdict of every grid cell with the paper's uncontrollable activities, as
+/// `tgac solve` gives it (`auto`: the plans are STNUs, so the STNU path decides, in
+/// under 1.2 s each in a debug build). They agree with the five cells the issue's
+/// author measured by hand (1p/0s, 2p/0s, 3p/0s, 3p/10s controllable; 1p/10s not):
+/// with flexibility, a Communicating that nature stretches can end after the window
+/// closes unless the plan leaves slack, which the 20 s cells never do.
+const GRID_VERDICTS: &[(&str, &str)] = &[
+    ("goac_1p_1w_0f.plan", "controllable"),
+    ("goac_1p_1w_10f.plan", "not controllable"),
+    ("goac_1p_1w_20f.plan", "not controllable"),
+    ("goac_2p_1w_0f.plan", "controllable"),
+    ("goac_2p_1w_10f.plan", "controllable"),
+    ("goac_2p_1w_20f.plan", "not controllable"),
+    ("goac_3p_1w_0f.plan", "controllable"),
+    ("goac_3p_1w_10f.plan", "controllable"),
+    ("goac_3p_1w_20f.plan", "not controllable"),
+    ("goac_4p_1w_0f.plan", "controllable"),
+    ("goac_4p_1w_10f.plan", "not controllable"),
+    ("goac_4p_1w_20f.plan", "not controllable"),
+    ("goac_5p_1w_0f.plan", "controllable"),
+    ("goac_5p_1w_10f.plan", "controllable"),
+    ("goac_5p_1w_20f.plan", "not controllable"),
+];
+
+/// The cells the zone solver (`--algorithm zones`, the paper encoding) decides within
+/// the state bound: the same verdicts from the timed game (15-16 thousand states each;
+/// the 2+ picture cells go beyond, see docs/plans.md).
+const GRID_ZONE_CELLS: &[&str] = &["goac_1p_1w_0f.plan", "goac_1p_1w_10f.plan"];
 
 /// The 15 grid plans, as PLATINUm wrote them (the observation's only token and, for 2+
 /// pictures, the mission's first token start after 0), each built over the domain it
-/// was planned with; the cells of [`GRID_VERDICTS`] solved too.
+/// was planned with and solved ([`GRID_VERDICTS`], [`GRID_ZONE_CELLS`]).
 fn grid_cases(corpus: &Path) -> Vec<Case> {
     let plans = corpus.join("platinum/plans/grid");
     let mut cases = Vec::new();
@@ -148,6 +169,13 @@ fn grid_cases(corpus: &Path) -> Vec<Case> {
             let args: &[&str] = &["--uncontrollable", PAPER_UNCONTROLLABLE];
             let check = Check::Solves { args, verdict };
             cases.push(Case { name: format!("{name} solve"), files: files.clone(), check });
+            if GRID_ZONE_CELLS.contains(&name.as_str()) {
+                let args: &[&str] =
+                    &["--uncontrollable", PAPER_UNCONTROLLABLE, "--algorithm", "zones"];
+                let check = Check::Solves { args, verdict };
+                let name = format!("{name} solve with zones");
+                cases.push(Case { name, files: files.clone(), check });
+            }
         }
         cases.push(Case { name, files, check: Check::Cli(Expect::Builds) });
     }
