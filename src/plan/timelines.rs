@@ -194,11 +194,11 @@ fn renumber(plan: &mut Plan, map: impl Fn(usize) -> usize) {
         TokenPoint::Zero => TokenPoint::Zero,
     };
     let n = plan.tokens().count();
+    // a relation naming no token of the plan (E0314) keeps its index
+    let keep = |t: usize| if t < n { map(t) } else { t };
     for r in &mut plan.relations {
-        // a relation naming no token of the plan (E0314) keeps its index
-        let keep = |t: usize| if t < n { map(t) } else { t };
+        r.target = r.target.map(&keep);
         r.reference = keep(r.reference);
-        r.target = r.target.map(keep);
         for c in &mut r.constraints {
             let inside = |p: TokenPoint| match p {
                 TokenPoint::Start(t) | TokenPoint::End(t) => t < n,
@@ -226,7 +226,7 @@ pub fn with_gaps(plan: &Plan, starts: Option<&[Interval]>) -> Plan {
         for (k, tok) in t.tokens.iter().enumerate() {
             let g = plan.token_index(tl, k);
             let start = starts.map_or(Interval::new(0, Some(plan.horizon)), |s| s[g]);
-            if !tok.joined && !(k == 0 && start == Interval::exactly(0)) {
+            if !(tok.joined || k == 0 && start == Interval::exactly(0)) {
                 tokens.push(gap_before(plan, tl, k, start));
                 next += 1;
             }
