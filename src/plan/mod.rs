@@ -219,9 +219,9 @@ pub const CODES: &[CodeInfo] = &[
         explanation: "When a plan joins tokens of one timeline by MEETS (or MET_BY) relations, \
                       as PLATINUm's exports do, the timeline is read as these chains: a token \
                       starts where the token its MEETS names ends, wherever the file lists it. \
-                      Chains (and tokens outside every chain) are ordered by the earliest start \
-                      the plan's constraints allow them. The warning gives the order read and \
-                      the order listed; PLATINUm's exporter of 2016 listed tokens out of their \
+                      Chains (and tokens outside every chain) follow one another in the order \
+                      their first tokens are listed. The warning gives the order read and the \
+                      order listed; PLATINUm's exporter of 2016 listed tokens out of their \
                       order.",
     },
     CodeInfo {
