@@ -391,13 +391,13 @@ fn goac_consistent_plan_needs_few_clocks() {
     let (d, p) = load(&domain, &plan).unwrap_or_else(|e| panic!("{e:#?}"));
     let net = paper(&d, &p);
     assert!(net.clocks.len() <= 12, "{} clocks", net.clocks.len());
-    // the plan writes its joins (MEETS), so RobotBase's first token may start after 0:
-    // an unallocated interval comes first, bounded by the latest start the relations
-    // allow; the first token's duration equals its end: no duration invariant is left
-    let plan_rb = &net.automata[net.find_automaton("Plan_RobotBase").expect("Plan_RobotBase")];
-    assert!(plan_rb.locations[0].name.starts_with("t0_gap"), "{}", plan_rb.locations[0].name);
-    let first = &plan_rb.locations[1];
-    assert!(first.invariant.iter().all(|b| b.clock == 0), "{:?}", first.invariant);
+    // the plan writes its joins (MEETS); RobotBase's first token, the fact `At` whose
+    // duration bound is its end bound, starts at 0 (no unallocated interval before it),
+    // and its duration equals its end: no duration invariant is left there
+    let plan_rb = net.find_automaton("Plan_RobotBase").expect("Plan_RobotBase");
+    let first = &net.automata[plan_rb].locations[0];
+    assert!(!first.name.contains("gap"), "{}", first.name);
+    assert!(first.invariant.is_empty(), "{:?}", first.invariant);
 }
 
 /// PLATINUm's exporter writes ground values as `Value-p1-p2`; the lowering reads them

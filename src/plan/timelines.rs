@@ -6,9 +6,11 @@
 //!   `MEETS` (or `MET_BY`) between two tokens of a timeline for every join, and list
 //!   tokens in any order. A plan *writes its joins* when such relations join at least
 //!   half of its pairs of consecutive tokens. Then only they join: a token no MEETS
-//!   joins to a predecessor (the first of a chain, a token outside every chain, the
-//!   first token of a timeline) may start after the token before it ends — an
-//!   unallocated interval lies between, its length decided by the relations.
+//!   joins to a predecessor (the first of a chain, a token outside every chain) may
+//!   start after the token before it ends — an unallocated interval lies between, its
+//!   length decided by the relations. The first token of a timeline starts at 0 when
+//!   its duration bound is its end bound (the exporter's mark of a start at 0: it
+//!   writes the duration as end minus start), else when the relations say.
 //! - *listed* (the plan2tiga examples, hand-written plans, PLATINUm's current exporter,
 //!   which leaves out MEETS within a timeline): after the MEETS the file writes, each
 //!   token is joined to the one listed before it where neither already has another
@@ -54,7 +56,12 @@ pub fn read_timelines(plan: &mut Plan) -> Vec<Diagnostic> {
             .flat_map(|c| c.iter().enumerate().map(|(i, &k)| (k, i > 0 || !writes_joins)))
             .collect();
         if let Some(first) = order.first_mut() {
-            first.1 = !writes_joins && !start_decided(plan, plan.token_index(tl, first.0));
+            let tok = &plan.timelines[tl].tokens[first.0];
+            first.1 = if writes_joins {
+                starts_at_zero(tok)
+            } else {
+                !start_decided(plan, plan.token_index(tl, first.0))
+            };
         }
         if order.iter().enumerate().any(|(i, (k, _))| i != *k) {
             diags.push(disagreement(plan, tl, &order));
@@ -72,6 +79,13 @@ fn writes_its_joins(plan: &Plan, links: &[Vec<(usize, usize, usize)>]) -> bool {
     let pairs: usize = plan.timelines.iter().map(|t| t.tokens.len().saturating_sub(1)).sum();
     let joined: usize = links.iter().map(Vec::len).sum();
     joined > 0 && 2 * joined >= pairs
+}
+
+/// PLATINUm's exporter writes a token's duration bound as its end bound minus its start
+/// bound: a token whose duration bound is its end bound started at 0 (the problem's
+/// facts, `AT [0, 0]`). A first token written otherwise starts when the relations say.
+fn starts_at_zero(tok: &crate::ir::Token) -> bool {
+    tok.duration == tok.end
 }
 
 /// Does a MEETS/MET_BY relation with a token of another timeline decide the start of
