@@ -2,6 +2,7 @@
 //!
 //! The pipeline, one module a stage (see `docs/ARCHITECTURE.md`):
 //! [`source`] → [`syntax`] → [`sema`] → [`ir`] (with [`plan`]) → [`ta`] → [`export`] / [`solver`];
+//! [`uppaal`] reads UPPAAL-TIGA models into [`ta`] networks;
 //! [`cli`] is the only module that reads files, prints or picks exit codes.
 
 // Diagnostics are the error type of every fallible stage function; they are large
@@ -10,8 +11,10 @@
 
 pub mod cli;
 pub mod diagnostic;
+pub mod exec;
 pub mod export;
 pub mod ir;
+pub mod picture;
 pub mod plan;
 pub mod sema;
 pub mod solver;
@@ -19,3 +22,4 @@ pub mod source;
 pub mod stnu;
 pub mod syntax;
 pub mod ta;
+pub mod uppaal;

@@ -17,12 +17,18 @@ use std::time::Duration;
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
-    /// `NET.json`, `DOMAIN.ddl PLAN`, or `PLAN` alone with `--encoding plan2tiga`.
+    /// `NET.json`, `DOMAIN.ddl PLAN`, or `PLAN` alone.
     #[arg(required = true)]
     pub files: Vec<PathBuf>,
     /// Which query of the network to solve (1 = the first).
     #[arg(long, default_value_t = 1)]
     pub query: usize,
+    /// UPPAAL models: solve every query, in order.
+    #[arg(long)]
+    pub all_queries: bool,
+    /// UPPAAL XTA models: the query file (default: `MODEL.q` beside the model).
+    #[arg(long, value_name = "FILE")]
+    pub queries: Option<PathBuf>,
     /// Output of the verdict and statistics.
     #[arg(long, value_enum, default_value_t = Format::Human)]
     pub format: Format,
@@ -47,8 +53,14 @@ pub struct Args {
     /// Which game algorithm.
     #[arg(long, value_enum, default_value_t = AlgorithmArg::Auto)]
     pub algorithm: AlgorithmArg,
+    /// `control`: decide the query; `time`: also minimise the worst-case time to
+    /// its goal (reachability queries; UPPAAL-TIGA's `control_t*`), on zones.
+    #[arg(long, value_enum, default_value_t = ObjectiveArg::Control)]
+    pub objective: ObjectiveArg,
     #[command(flatten)]
     pub lowering: super::build::LowerArgs,
+    #[command(flatten)]
+    pub gantt: super::picture::GanttArgs,
 }
 
 #[derive(Copy, Clone, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -67,7 +79,7 @@ pub enum AlgorithmArg {
 }
 
 impl AlgorithmArg {
-    fn algorithm(self) -> solver::game::Algorithm {
+    pub fn algorithm(self) -> solver::game::Algorithm {
         use solver::game::Algorithm;
         match self {
             AlgorithmArg::Auto | AlgorithmArg::Zones | AlgorithmArg::Stnu => Algorithm::Auto,
@@ -75,6 +87,14 @@ impl AlgorithmArg {
             AlgorithmArg::Backward => Algorithm::Backward,
         }
     }
+}
+
+#[derive(Copy, Clone, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum ObjectiveArg {
+    /// Any winning strategy
+    Control,
+    /// A strategy that minimises the worst-case time to the goal
+    Time,
 }
 
 #[derive(Copy, Clone, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -93,6 +113,9 @@ macro_rules! out {
 
 /// Runs the command; `Some(code)` overrides the session's exit code.
 pub fn run(args: Args, session: &mut Session) -> Option<ExitCode> {
+    if super::uppaal::is_uppaal(&args.files) {
+        return run_uppaal(args, session);
+    }
     if !(1..=2).contains(&args.files.len()) {
         session.report([unsupported()]);
         return None;
@@ -101,7 +124,14 @@ pub fn run(args: Args, session: &mut Session) -> Option<ExitCode> {
     if session.has_errors() {
         return None;
     }
-    if let Some(done) = super::solve_stnu::run(&args, &loaded, session) {
+    let time = args.objective == ObjectiveArg::Time;
+    if loaded.plans.len() == 1 {
+        gantt(&args, &loaded, session);
+    } else if args.gantt.gantt.is_some() {
+        session.report([Diagnostic::warning("W1001", "--gantt draws a plan; a network file has none")]);
+    }
+    // The time objective is solved on zones.
+    if !time && let Some(done) = super::solve_stnu::run(&args, &loaded, session) {
         return done;
     }
     let net = network_of(&loaded, args.files.len(), &args.lowering.options(), session)?;
@@ -127,6 +157,33 @@ pub fn run(args: Args, session: &mut Session) -> Option<ExitCode> {
             None
         },
     };
+    if time {
+        let target = match loaded.plans.as_slice() {
+            [p] => crate::exec::makespan_target(&net, &p.plan).ok(),
+            _ => None,
+        };
+        let outcome = solver::optimal::time_optimal(&net, &query, target.as_ref(), &mut opts);
+        progress.clear();
+        return match outcome {
+            Ok(solver::optimal::TimeOutcome::Plain(d)) => report(&args, &d, None, session),
+            Ok(solver::optimal::TimeOutcome::Optimal { bound, evidence: ev, stats, solves, .. }) => {
+                let d = Decision::Decided {
+                    verdict: Verdict::Controllable,
+                    stats,
+                    evidence: evidence.then_some(ev),
+                };
+                report(&args, &d, Some((bound, solves)), session)
+            }
+            Err(d) => {
+                let internal = d.code == "E0606" || d.code == "E0632";
+                session.report([d]);
+                internal.then(|| {
+                    session.flush();
+                    ExitCode::from(3)
+                })
+            }
+        };
+    }
     let decision = solver::decide(&net, &query, &mut opts, evidence);
     progress.clear();
     let decision = match decision {
@@ -140,10 +197,55 @@ pub fn run(args: Args, session: &mut Session) -> Option<ExitCode> {
             });
         }
     };
-    report(&args, &decision, session)
+    report(&args, &decision, None, session)
 }
 
-fn report(args: &Args, decision: &Decision, session: &mut Session) -> Option<ExitCode> {
+/// `--gantt`: the plan's chart, nature's tokens as the lowering makes them.
+fn gantt(args: &Args, loaded: &super::load::Loaded, session: &mut Session) {
+    if args.gantt.gantt.is_none() {
+        return;
+    }
+    let Ok((domain, p)) = super::load::single_plan(loaded, false) else { return };
+    let (net, _) = crate::ta::lower::lower(domain, &p.plan, &args.lowering.options());
+    let edges = net.as_ref().and_then(|n| crate::exec::zone::token_edges(n, &p.plan).ok());
+    let nature = match (&net, edges) {
+        (Some(net), Some(edges)) => {
+            let n = p.plan.tokens().count();
+            crate::exec::zone::controllable_tokens(net, &edges, n).iter().map(|c| !c).collect()
+        }
+        _ => super::picture::nature_of(&p.plan, domain),
+    };
+    args.gantt.write(session, &p.plan, nature, Vec::new(), &args.files);
+}
+
+/// An UPPAAL model: verifytga's answers (see [`super::uppaal`]).
+fn run_uppaal(args: Args, session: &mut Session) -> Option<ExitCode> {
+    let mut progress = Progress::new();
+    let mut hook = |s: &Stats| progress.show(s);
+    let tty = std::io::stderr().is_terminal();
+    let mut opts = Options {
+        max_states: args.max_states,
+        timeout: args.timeout.map(Duration::from_secs_f64),
+        max_memory: Some(args.max_memory.map_or_else(default_memory, |m| m << 20)),
+        algorithm: args.algorithm.algorithm(),
+        progress: if tty && session.error_format == ErrorFormat::Human {
+            Some(&mut hook)
+        } else {
+            None
+        },
+    };
+    let code = super::uppaal::run(args, session, &mut opts);
+    progress.clear();
+    code
+}
+
+/// Prints the decision; `optimum` is the time-optimal bound and the number of games solved.
+fn report(
+    args: &Args,
+    decision: &Decision,
+    optimum: Option<(i64, usize)>,
+    session: &mut Session,
+) -> Option<ExitCode> {
     let peak = solver::game::memory_kib("VmHWM:");
     match decision {
         Decision::Unknown { limit, stats } => {
@@ -165,7 +267,8 @@ fn report(args: &Args, decision: &Decision, session: &mut Session) -> Option<Exi
                 let bytes = if path.extension().is_some_and(|e| e == "json") {
                     serde_json::to_string_pretty(&ev.json).unwrap_or_default() + "\n"
                 } else {
-                    ev.text.clone()
+                    let sat = *verdict == Verdict::Controllable;
+                    crate::uppaal::verdict_lines(args.query, args.query, sat) + &ev.text
                 };
                 if let Err(d) = super::io::write_atomic(path, bytes.as_bytes(), &args.files) {
                     session.report([d]);
@@ -174,6 +277,9 @@ fn report(args: &Args, decision: &Decision, session: &mut Session) -> Option<Exi
             match args.format {
                 Format::Human => {
                     out!("{}", verdict.text());
+                    if let Some((t, n)) = optimum {
+                        out!("  worst-case time to the goal: {t} (time-optimal; {n} games solved)");
+                    }
                     print_stats(stats, peak);
                     if let (true, Some(ev)) = (args.explain, evidence) {
                         let head = match verdict {
@@ -194,6 +300,10 @@ fn report(args: &Args, decision: &Decision, session: &mut Session) -> Option<Exi
                         "seconds": stats.seconds,
                         "peak_memory_kib": peak,
                     });
+                    if let Some((t, n)) = optimum {
+                        v["time_bound"] = t.into();
+                        v["games_solved"] = n.into();
+                    }
                     if let Some(ev) = evidence {
                         v["evidence"] = serde_json::json!({"player": ev.player, "rules": ev.rules});
                         if let Some(p) = &args.strategy {
@@ -221,8 +331,7 @@ fn print_stats(s: &Stats, peak_kib: Option<u64>) {
 }
 
 /// The network to solve: `NET.json` read as written by `tgac build --emit json`,
-/// `DOMAIN.ddl PLAN` checked and lowered, or `PLAN` alone lowered with the plan2tiga
-/// encoding. Problems are reported into the session.
+/// `DOMAIN.ddl PLAN` checked and lowered, or `PLAN` alone lowered without a domain. Problems are reported into the session.
 pub fn load_network(
     files: &[PathBuf],
     lowering: &crate::ta::lower::Options,
@@ -265,7 +374,7 @@ fn network_of(
 pub(super) fn unsupported() -> Diagnostic {
     Diagnostic::error(
         "E0609",
-        "`tgac solve` takes a network `NET.json`, an STNU `NET.stnu` (GraphML), a domain and a plan, or a plan alone (plan2tiga)",
+        "`tgac solve` takes a network `NET.json`, an STNU `NET.stnu` (GraphML), a domain and a plan, or a plan alone",
     )
 }
 
@@ -279,7 +388,7 @@ fn pick_query(net: &Network, n: usize) -> Result<&Query, Diagnostic> {
     Ok(&net.queries[n - 1])
 }
 
-fn default_memory() -> u64 {
+pub fn default_memory() -> u64 {
     let avail = std::fs::read_to_string("/proc/meminfo").ok().and_then(|s| {
         let line = s.lines().find(|l| l.starts_with("MemAvailable:"))?.to_string();
         line.split_whitespace().nth(1)?.parse::<u64>().ok()
