@@ -307,6 +307,11 @@ fn evidence_and_refusals_on_the_command_line() {
     assert!(o.status.success());
     let j: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&strat).unwrap()).unwrap();
     assert_eq!(j["kind"], "stnu-dispatcher");
+    // The executive rebuilds the dispatcher from the file and runs it.
+    let d: stnu::Dispatchable = serde_json::from_value(j["dispatchable"].clone()).unwrap();
+    let mut disp = stnu::Dispatcher::new(&d);
+    let first = disp.step(stnu::Event::Tick { time: 0 }).unwrap().to_vec();
+    assert!(first.contains(&0), "Z is executed at 0: {first:?}");
     let not = format!("{ROOT}/examples/stnu/not_dc.plan");
     let o = tgac(&["solve", &ddl, &not, "--explain"]);
     let text = String::from_utf8_lossy(&o.stdout);

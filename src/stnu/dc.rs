@@ -66,7 +66,7 @@ pub struct NotDc {
 }
 
 /// `point − activation ≥ delay` unless the link's contingent point has happened.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub struct Wait {
     pub point: Point,
     pub link: usize,
@@ -75,8 +75,9 @@ pub struct Wait {
 
 /// A DC network made dispatchable: `edges` are `(from, to, w)` meaning `to − from ≤ w`
 /// (the requirements, the links' bounds and the derived constraints), `waits` the
-/// conditional ones.
-#[derive(Clone, Debug, PartialEq, Eq)]
+/// conditional ones. Serialised as the `dispatchable` member of the controller's JSON
+/// (`tgac solve --strategy FILE.json`), so an executive can rebuild the dispatcher.
+#[derive(Clone, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub struct Dispatchable {
     pub points: usize,
     pub links: Vec<(Point, Point, i64, i64)>,

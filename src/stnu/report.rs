@@ -65,8 +65,9 @@ fn title(net: &Network) -> &str {
     if net.name.is_empty() { "the plan" } else { &net.name }
 }
 
-/// The controller as JSON: points, links, edges `[from, to, w]` (`to − from ≤ w`)
-/// and waits; [`Dispatchable`] can be rebuilt from it.
+/// The controller as JSON: the point names, the links with their origins, and the
+/// [`Dispatchable`] network (`points`, `links`, `edges` as `[from, to, w]` meaning
+/// `to − from ≤ w`, `waits`), which `serde_json::from_value` rebuilds.
 pub fn controller_json(net: &Network, d: &Dispatchable) -> Value {
     json!({
         "kind": "stnu-dispatcher",
@@ -75,9 +76,7 @@ pub fn controller_json(net: &Network, d: &Dispatchable) -> Value {
             "activation": l.activation, "contingent": l.contingent,
             "lower": l.lower, "upper": l.upper, "origin": l.origin.what,
         })).collect::<Vec<_>>(),
-        "edges": d.edges,
-        "waits": d.waits.iter().map(|w| json!({"point": w.point, "link": w.link, "delay": w.delay}))
-            .collect::<Vec<_>>(),
+        "dispatchable": d,
     })
 }
 
