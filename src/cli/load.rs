@@ -79,7 +79,8 @@ pub fn load(paths: &[PathBuf], session: &mut Session) -> Loaded {
     }
     let unit_plans = check_language(&parsed, session, &mut loaded);
     loaded.domains = vec![None; loaded.hirs.len()];
-    for plan in unit_plans {
+    for mut plan in unit_plans {
+        session.report(plan::read_timelines(&mut plan));
         add_plan(plan, session, &mut loaded);
     }
     for id in platinum {
@@ -96,10 +97,7 @@ pub fn load(paths: &[PathBuf], session: &mut Session) -> Loaded {
 fn read_all(paths: &[PathBuf], session: &mut Session) -> Vec<FileId> {
     let mut ids = Vec::new();
     for path in paths {
-        match super::io::read_source(&mut session.sources, path) {
-            Ok(id) => ids.push(id),
-            Err(d) => session.report([d]),
-        }
+        ids.extend(super::io::read_source(session, path));
     }
     ids
 }

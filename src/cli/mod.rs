@@ -15,6 +15,7 @@ pub mod io;
 mod load;
 pub mod solve;
 mod solve_stnu;
+mod uppaal;
 
 use crate::diagnostic::{self, Diagnostic};
 use crate::source::SourceMap;
