@@ -333,7 +333,7 @@ fn evidence_and_refusals_on_the_command_line() {
 
 // ---------------------------------------------------------------- the grid (corpus)
 
-/// Expected verdicts of the grid cells (issue 9, the issue author's measurements).
+/// Expected verdicts of grid cells (issue 9, the issue author's measurements).
 const GRID: &[(&str, bool)] = &[
     ("goac_1p_1w_0f", true),
     ("goac_2p_1w_0f", true),
@@ -342,33 +342,46 @@ const GRID: &[(&str, bool)] = &[
     ("goac_3p_1w_10f", true),
 ];
 
+/// Every grid plan is an STNU and is decided; the cells of [`GRID`] with their
+/// verdict; the 1-picture 10 s cell (not controllable) with the zone solver's verdict too.
 #[test]
 fn grid_plans_are_decided_on_the_stnu_path() {
     let Some(corpus) = std::env::var_os("TGAC_CORPUS").map(PathBuf::from) else {
         println!("skipped: TGAC_CORPUS unset");
         return;
     };
-    let mut read = 0;
-    for &(cell, want) in GRID {
-        let plan = corpus.join(format!("platinum/plans/grid/{cell}.plan"));
-        let (n, f) = (&cell[5..6], cell.rsplit('_').next().unwrap().trim_end_matches('f'));
-        let ddl = corpus.join(format!("platinum/goac/dom/GOAC-Domain-PM3-controll{n}_{f}flex.ddl"));
-        let (d, p) = match load(&ddl, &plan) {
-            Ok(x) => x,
-            Err(diags) => {
-                // Until plans whose first token starts after 0 are read.
-                println!("{cell}: not read yet: {:?}", diags.iter().map(|d| &d.code).collect::<Vec<_>>());
-                continue;
+    let opts = Options {
+        uncontrollable: "GoingTo,MovingTo,Camera.TakingPicture,Communicating"
+            .split(',')
+            .map(String::from)
+            .collect(),
+        ..Options::default()
+    };
+    for n in 1..=5 {
+        for f in [0, 10, 20] {
+            let cell = format!("goac_{n}p_1w_{f}f");
+            let plan = corpus.join(format!("platinum/plans/grid/{cell}.plan"));
+            let ddl =
+                corpus.join(format!("platinum/goac/dom/GOAC-Domain-PM3-controll{n}_{f}flex.ddl"));
+            let (d, p) = load(&ddl, &plan).unwrap_or_else(|e| panic!("{cell}: {e:#?}"));
+            let net = stnu::recognise(&d, &p, &opts).expect("a grid plan is an STNU").network;
+            let got = matches!(stnu::check(&net), Check::Controllable(_));
+            if let Some(&(_, want)) = GRID.iter().find(|g| g.0 == cell) {
+                assert_eq!(got, want, "{cell}");
             }
-        };
-        read += 1;
-        let opts = Options {
-            uncontrollable: "GoingTo,MovingTo,Camera.TakingPicture,Communicating".split(',').map(String::from).collect(),
-            ..Options::default()
-        };
-        let net = stnu::recognise(&d, &p, &opts).expect("a grid plan is an STNU").network;
-        let got = matches!(stnu::check(&net), Check::Controllable(_));
-        assert_eq!(got, want, "{cell}");
+            if n == 1 && f == 10 {
+                let (net, diags) = lower::lower(Some(&d), &p, &opts);
+                assert!(!tgac::diagnostic::has_errors(&diags), "{diags:#?}");
+                let net = net.unwrap();
+                let mut o = solver::Options::default();
+                let Decision::Decided { verdict, .. } =
+                    solver::decide(&net, &net.queries[0], &mut o, false).unwrap()
+                else {
+                    panic!("{cell}: zones gave no verdict")
+                };
+                assert_eq!(got, verdict == Verdict::Controllable, "{cell}: zones disagree");
+            }
+            println!("{cell}: {}", if got { "controllable" } else { "not controllable" });
+        }
     }
-    println!("{read} grid plans read and decided");
 }

@@ -119,7 +119,7 @@ impl Builder<'_> {
         }
         for g in 0..n_tokens {
             if self.external(g) {
-                if let Some(l) = self.observation(g) {
+                for l in self.observation(g) {
                     net.links.push(l);
                     link_token.push(g);
                 }
@@ -134,25 +134,45 @@ impl Builder<'_> {
         Recognised { network: net, link_token }
     }
 
-    /// The link of observed token `g`, or a reason why it is not given.
-    fn observation(&mut self, g: usize) -> Option<super::Link> {
+    /// The links of observed token `g` (its end; its start too when that is a free
+    /// point), or a reason why it is not given.
+    fn observation(&mut self, g: usize) -> Vec<super::Link> {
         let (tl, k) = self.plan.token_at(g).expect("token");
         let tok = &self.plan.timelines[tl].tokens[k];
         let name = token_name(self.plan, g);
         let origin = Origin { span: tok.origin.span, what: format!("observed {name}") };
         let (start, end) = (self.stn.start(g), self.stn.end(g));
-        if tok.end.ub == Some(tok.end.lb) {
-            let t = tok.end.lb;
-            return Some(super::Link {
-                activation: Network::ZERO,
-                contingent: end,
-                lower: t,
-                upper: t,
-                origin,
-            });
+        let joined = if k == 0 { start == Network::ZERO } else { start == self.stn.end(g - 1) };
+        let fixed = |i: Interval| i.ub == Some(i.lb);
+        let at = |p: Point, t: i64, what: String| super::Link {
+            activation: Network::ZERO,
+            contingent: p,
+            lower: t,
+            upper: t,
+            origin: Origin { span: tok.origin.span, what },
+        };
+        if !joined {
+            if !(fixed(tok.end) && fixed(tok.duration)) {
+                self.reasons.push((
+                    tok.origin.clone(),
+                    format!("observed {name} starts after the token before it, at a time the plan does not fix (its end {} and duration {} are not both fixed)", tok.end, tok.duration),
+                ));
+                return Vec::new();
+            }
+            let s = tok.end.lb - tok.duration.lb;
+            return vec![
+                at(start, s, format!("observed start of {name}")),
+                at(end, tok.end.lb, format!("observed {name}")),
+            ];
         }
-        let prev = if k == 0 { Some(Interval::exactly(0)) } else { Some(self.plan.timelines[tl].tokens[k - 1].end) }
-            .filter(|_| k == 0 && start == Network::ZERO || k > 0 && start == self.stn.end(g - 1));
+        if fixed(tok.end) {
+            return vec![at(end, tok.end.lb, format!("observed {name}"))];
+        }
+        let prev = Some(if k == 0 {
+            Interval::exactly(0)
+        } else {
+            self.plan.timelines[tl].tokens[k - 1].end
+        });
         let implied = match (prev, tok.duration.ub, tok.end.ub) {
             (Some(p), Some(du), eu) => {
                 tok.end.lb <= p.lb + tok.duration.lb
@@ -168,15 +188,15 @@ impl Builder<'_> {
                     tok.end, tok.duration
                 ),
             ));
-            return None;
+            return Vec::new();
         }
-        Some(super::Link {
+        vec![super::Link {
             activation: start,
             contingent: end,
             lower: tok.duration.lb,
             upper: tok.duration.ub.expect("checked"),
             origin,
-        })
+        }]
     }
 
     /// Unallocated tokens and repeated values.
