@@ -110,8 +110,7 @@ impl Builder<'_> {
                     link_token.push(g);
                 }
                 (ConstraintKind::Contingent, _) => {}
-                (ConstraintKind::Requirement, _)
-                    if c.relation.is_none() && observed_end[c.to] => {}
+                (ConstraintKind::Requirement, _) if c.relation.is_none() && observed_end[c.to] => {}
                 (ConstraintKind::Requirement, _) => {
                     net.require(c.from, c.to, c.bounds.lb, c.bounds.ub, c.origin.clone())
                 }
@@ -370,4 +369,3 @@ impl Paths {
         up && self.dist(t)[f] <= -b.lb
     }
 }
-

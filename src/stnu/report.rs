@@ -18,8 +18,8 @@ pub fn controller_text(net: &Network, d: &Dispatchable) -> String {
         net.points.len(),
         net.links.len()
     );
-    for p in 0..d.points {
-        if let Some(k) = link_of[p] {
+    for (p, link) in link_of.iter().enumerate().take(d.points) {
+        if let Some(k) = *link {
             let l = &net.links[k];
             out += &format!(
                 "{}: nature's, {} to {} after {} ({})\n",
