@@ -1,10 +1,12 @@
 //! `tgac build DOMAIN.ddl PLAN -o DIR`: lowers a plan over its domain to a network of
-//! timed game automata and writes it (`--emit xml,q,xta,dot,json`). `tgac build PLAN
-//! --encoding plan2tiga` lowers a plan alone, as the plan2tiga translator does.
+//! timed game automata and writes it (`--emit xml,q,xta,dot,json`). `tgac build PLAN`
+//! lowers a plan alone: with the paper encoding over the domain the plan implies (the
+//! default), or with `--encoding plan2tiga` as the plan2tiga translator does.
 
 use super::Session;
 use crate::diagnostic::Diagnostic;
 use crate::export::Format;
+use crate::ta::Query;
 use crate::ta::lower::{self, Encoding, Options};
 use std::path::{Path, PathBuf};
 
@@ -18,14 +20,15 @@ pub enum EncodingArg {
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
-    /// `DOMAIN.ddl PLAN`, or `PLAN` alone with `--encoding plan2tiga`. The plan is a
+    /// `DOMAIN.ddl PLAN`, or `PLAN` alone (either encoding). The plan is a
     /// tgac PLAN unit or a PLATINUm plan (recognised by content).
     #[arg(required = true, num_args = 1..=2, value_name = "[DOMAIN] PLAN")]
     pub files: Vec<PathBuf>,
     /// Output directory (created if missing).
     #[arg(short, long, default_value = ".")]
     pub output: PathBuf,
-    /// Formats to write, comma separated: xml, q, xta, dot, json.
+    /// Formats to write, comma separated: xml, q, xta, dot, json, and svg (the
+    /// automata drawn by Graphviz's `dot`, when it is installed).
     #[arg(long, value_delimiter = ',', default_value = "xml,q")]
     pub emit: Vec<String>,
     #[command(flatten)]
@@ -33,6 +36,10 @@ pub struct Args {
     /// Print one line of sizes: locations, edges, clocks, variables, bytes of the XML.
     #[arg(long)]
     pub stats: bool,
+    /// `time` writes the queries as UPPAAL-TIGA's time-optimal `control_t*:` (in
+    /// the .q and the XML).
+    #[arg(long, value_enum, default_value_t = super::solve::ObjectiveArg::Control)]
+    pub objective: super::solve::ObjectiveArg,
 }
 
 /// How a plan is lowered (shared by `build` and `solve`).
@@ -63,7 +70,8 @@ impl LowerArgs {
 
 pub fn run(args: Args, session: &mut Session) {
     let mut formats = Vec::new();
-    for e in &args.emit {
+    let svg = args.emit.iter().any(|e| e == "svg");
+    for e in args.emit.iter().filter(|e| *e != "svg") {
         match Format::parse(e) {
             Some(f) if !formats.contains(&f) => formats.push(f),
             Some(_) => {}
@@ -71,7 +79,7 @@ pub fn run(args: Args, session: &mut Session) {
                 "E0513",
                 format!("unknown format `{e}` in --emit"),
             )
-            .help("the formats are xml, q, xta, dot and json")]),
+            .help("the formats are xml, q, xta, dot, json and svg (with Graphviz)")]),
         }
     }
     if session.has_errors() {
@@ -91,17 +99,44 @@ pub fn run(args: Args, session: &mut Session) {
         )]);
         return;
     }
+    let time = args.objective == super::solve::ObjectiveArg::Time;
+    if time && net.queries.iter().any(|q| !matches!(q, Query::Reach { .. } | Query::Until { .. })) {
+        session.report([crate::solver::optimal::not_reachability()]);
+        return;
+    }
     let plan_path = args.files.last().expect("clap requires a plan");
     let name = output_name(&plan.plan.name, plan_path);
     for f in &formats {
         let path = args.output.join(format!("{name}.{}", f.extension()));
-        if let Err(d) = super::io::write_atomic(&path, f.write(&net).as_bytes(), &args.files) {
+        let mut text = f.write(&net);
+        if time && matches!(f, Format::Q | Format::Xml) {
+            text = time_optimal_queries(&text);
+        }
+        if let Err(d) = super::io::write_atomic(&path, text.as_bytes(), &args.files) {
             session.report([d]);
+        }
+    }
+    if svg {
+        let path = args.output.join(format!("{name}.svg"));
+        match super::picture::dot_to_svg(&Format::Dot.write(&net)) {
+            Ok(bytes) => {
+                if let Err(d) = super::io::write_atomic(&path, &bytes, &args.files) {
+                    session.report([d]);
+                }
+            }
+            Err(d) => session.report([d]),
         }
     }
     if args.stats {
         println!("{}", stats_line(&net));
     }
+}
+
+/// The control queries of a .q or XML text as UPPAAL-TIGA's time-optimal ones:
+/// `control: A[ p U q ]` becomes `control_t*: A[ p U q ]` (its grammar's
+/// `TimeEfficientGameSpecifier` without limits).
+fn time_optimal_queries(text: &str) -> String {
+    text.replace("control: A", "control_t*: A")
 }
 
 /// `NAME` of the outputs: the plan's name (the network's), else the plan file's stem.
@@ -122,15 +157,14 @@ pub fn stats_line(net: &crate::ta::Network) -> String {
     )
 }
 
-/// Lowers the one plan of a run (see [`super::load::single_plan`]; a plan alone needs
-/// the plan2tiga encoding); problems are reported into the session.
+/// Lowers the one plan of a run (see [`super::load::single_plan`]; a plan alone is
+/// lowered without a domain by either encoding); problems are reported into the session.
 pub(super) fn lower_loaded<'a>(
     session: &mut Session,
     loaded: &'a super::load::Loaded,
     opts: &Options,
 ) -> Option<(crate::ta::Network, &'a super::load::LoadedPlan)> {
-    let needs_domain = opts.encoding == Encoding::Paper;
-    let (domain, p) = match super::load::single_plan(loaded, needs_domain) {
+    let (domain, p) = match super::load::single_plan(loaded, false) {
         Ok(found) => found,
         Err(d) => {
             session.report([d]);

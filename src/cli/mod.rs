@@ -13,6 +13,8 @@ mod export;
 mod fmt;
 pub mod io;
 mod load;
+mod picture;
+pub mod simulate;
 pub mod solve;
 mod solve_stnu;
 mod uppaal;
@@ -57,6 +59,8 @@ pub enum Command {
     Build(build::Args),
     /// Solve the control query of a network (or a domain and a plan).
     Solve(solve::Args),
+    /// Run the controller of a plan against nature and report completion times.
+    Simulate(simulate::Args),
     /// Write a plan's STNU in the CSTNU Tool's GraphML (`--to stnu`).
     Export(export::Args),
     /// Print what a stage makes of files: tokens, syntax tree, resolved model, ir.
@@ -135,6 +139,12 @@ pub fn main() -> ExitCode {
         Command::Export(args) => export::run(args, &mut session),
         Command::Solve(args) => {
             if let Some(code) = solve::run(args, &mut session) {
+                session.flush();
+                return code;
+            }
+        }
+        Command::Simulate(args) => {
+            if let Some(code) = simulate::run(args, &mut session) {
                 session.flush();
                 return code;
             }

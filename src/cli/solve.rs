@@ -17,7 +17,7 @@ use std::time::Duration;
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
-    /// `NET.json`, `DOMAIN.ddl PLAN`, or `PLAN` alone with `--encoding plan2tiga`.
+    /// `NET.json`, `DOMAIN.ddl PLAN`, or `PLAN` alone.
     #[arg(required = true)]
     pub files: Vec<PathBuf>,
     /// Which query of the network to solve (1 = the first).
@@ -53,8 +53,14 @@ pub struct Args {
     /// Which game algorithm.
     #[arg(long, value_enum, default_value_t = AlgorithmArg::Auto)]
     pub algorithm: AlgorithmArg,
+    /// `control`: decide the query; `time`: also minimise the worst-case time to
+    /// its goal (reachability queries; UPPAAL-TIGA's `control_t*`), on zones.
+    #[arg(long, value_enum, default_value_t = ObjectiveArg::Control)]
+    pub objective: ObjectiveArg,
     #[command(flatten)]
     pub lowering: super::build::LowerArgs,
+    #[command(flatten)]
+    pub gantt: super::picture::GanttArgs,
 }
 
 #[derive(Copy, Clone, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -73,7 +79,7 @@ pub enum AlgorithmArg {
 }
 
 impl AlgorithmArg {
-    fn algorithm(self) -> solver::game::Algorithm {
+    pub fn algorithm(self) -> solver::game::Algorithm {
         use solver::game::Algorithm;
         match self {
             AlgorithmArg::Auto | AlgorithmArg::Zones | AlgorithmArg::Stnu => Algorithm::Auto,
@@ -81,6 +87,14 @@ impl AlgorithmArg {
             AlgorithmArg::Backward => Algorithm::Backward,
         }
     }
+}
+
+#[derive(Copy, Clone, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum ObjectiveArg {
+    /// Any winning strategy
+    Control,
+    /// A strategy that minimises the worst-case time to the goal
+    Time,
 }
 
 #[derive(Copy, Clone, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -110,7 +124,17 @@ pub fn run(args: Args, session: &mut Session) -> Option<ExitCode> {
     if session.has_errors() {
         return None;
     }
-    if let Some(done) = super::solve_stnu::run(&args, &loaded, session) {
+    let time = args.objective == ObjectiveArg::Time;
+    if loaded.plans.len() == 1 {
+        gantt(&args, &loaded, session);
+    } else if args.gantt.gantt.is_some() {
+        session.report([Diagnostic::warning(
+            "W1001",
+            "--gantt draws a plan; a network file has none",
+        )]);
+    }
+    // The time objective is solved on zones.
+    if !time && let Some(done) = super::solve_stnu::run(&args, &loaded, session) {
         return done;
     }
     let net = network_of(&loaded, args.files.len(), &args.lowering.options(), session)?;
@@ -136,6 +160,39 @@ pub fn run(args: Args, session: &mut Session) -> Option<ExitCode> {
             None
         },
     };
+    if time {
+        let target = match loaded.plans.as_slice() {
+            [p] => crate::exec::makespan_target(&net, &p.plan).ok(),
+            _ => None,
+        };
+        let outcome = solver::optimal::time_optimal(&net, &query, target.as_ref(), &mut opts);
+        progress.clear();
+        return match outcome {
+            Ok(solver::optimal::TimeOutcome::Plain(d)) => report(&args, &d, None, session),
+            Ok(solver::optimal::TimeOutcome::Optimal {
+                bound,
+                evidence: ev,
+                stats,
+                solves,
+                ..
+            }) => {
+                let d = Decision::Decided {
+                    verdict: Verdict::Controllable,
+                    stats,
+                    evidence: evidence.then_some(ev),
+                };
+                report(&args, &d, Some((bound, solves)), session)
+            }
+            Err(d) => {
+                let internal = d.code == "E0606" || d.code == "E0632";
+                session.report([d]);
+                internal.then(|| {
+                    session.flush();
+                    ExitCode::from(3)
+                })
+            }
+        };
+    }
     let decision = solver::decide(&net, &query, &mut opts, evidence);
     progress.clear();
     let decision = match decision {
@@ -149,7 +206,25 @@ pub fn run(args: Args, session: &mut Session) -> Option<ExitCode> {
             });
         }
     };
-    report(&args, &decision, session)
+    report(&args, &decision, None, session)
+}
+
+/// `--gantt`: the plan's chart, nature's tokens as the lowering makes them.
+fn gantt(args: &Args, loaded: &super::load::Loaded, session: &mut Session) {
+    if args.gantt.gantt.is_none() {
+        return;
+    }
+    let Ok((domain, p)) = super::load::single_plan(loaded, false) else { return };
+    let (net, _) = crate::ta::lower::lower(domain, &p.plan, &args.lowering.options());
+    let edges = net.as_ref().and_then(|n| crate::exec::zone::token_edges(n, &p.plan).ok());
+    let nature = match (&net, edges) {
+        (Some(net), Some(edges)) => {
+            let n = p.plan.tokens().count();
+            crate::exec::zone::controllable_tokens(net, &edges, n).iter().map(|c| !c).collect()
+        }
+        _ => super::picture::nature_of(&p.plan, domain),
+    };
+    args.gantt.write(session, &p.plan, nature, Vec::new(), &args.files);
 }
 
 /// An UPPAAL model: verifytga's answers (see [`super::uppaal`]).
@@ -173,7 +248,13 @@ fn run_uppaal(args: Args, session: &mut Session) -> Option<ExitCode> {
     code
 }
 
-fn report(args: &Args, decision: &Decision, session: &mut Session) -> Option<ExitCode> {
+/// Prints the decision; `optimum` is the time-optimal bound and the number of games solved.
+fn report(
+    args: &Args,
+    decision: &Decision,
+    optimum: Option<(i64, usize)>,
+    session: &mut Session,
+) -> Option<ExitCode> {
     let peak = solver::game::memory_kib("VmHWM:");
     match decision {
         Decision::Unknown { limit, stats } => {
@@ -205,6 +286,9 @@ fn report(args: &Args, decision: &Decision, session: &mut Session) -> Option<Exi
             match args.format {
                 Format::Human => {
                     out!("{}", verdict.text());
+                    if let Some((t, n)) = optimum {
+                        out!("  worst-case time to the goal: {t} (time-optimal; {n} games solved)");
+                    }
                     print_stats(stats, peak);
                     if let (true, Some(ev)) = (args.explain, evidence) {
                         let head = match verdict {
@@ -225,6 +309,10 @@ fn report(args: &Args, decision: &Decision, session: &mut Session) -> Option<Exi
                         "seconds": stats.seconds,
                         "peak_memory_kib": peak,
                     });
+                    if let Some((t, n)) = optimum {
+                        v["time_bound"] = t.into();
+                        v["games_solved"] = n.into();
+                    }
                     if let Some(ev) = evidence {
                         v["evidence"] = serde_json::json!({"player": ev.player, "rules": ev.rules});
                         if let Some(p) = &args.strategy {
@@ -252,8 +340,7 @@ fn print_stats(s: &Stats, peak_kib: Option<u64>) {
 }
 
 /// The network to solve: `NET.json` read as written by `tgac build --emit json`,
-/// `DOMAIN.ddl PLAN` checked and lowered, or `PLAN` alone lowered with the plan2tiga
-/// encoding. Problems are reported into the session.
+/// `DOMAIN.ddl PLAN` checked and lowered, or `PLAN` alone lowered without a domain. Problems are reported into the session.
 pub fn load_network(
     files: &[PathBuf],
     lowering: &crate::ta::lower::Options,
@@ -296,7 +383,7 @@ fn network_of(
 pub(super) fn unsupported() -> Diagnostic {
     Diagnostic::error(
         "E0609",
-        "`tgac solve` takes a network `NET.json`, an STNU `NET.stnu` (GraphML), a domain and a plan, or a plan alone (plan2tiga)",
+        "`tgac solve` takes a network `NET.json`, an STNU `NET.stnu` (GraphML), a domain and a plan, or a plan alone",
     )
 }
 
@@ -310,7 +397,7 @@ fn pick_query(net: &Network, n: usize) -> Result<&Query, Diagnostic> {
     Ok(&net.queries[n - 1])
 }
 
-fn default_memory() -> u64 {
+pub fn default_memory() -> u64 {
     let avail = std::fs::read_to_string("/proc/meminfo").ok().and_then(|s| {
         let line = s.lines().find(|l| l.starts_with("MemAvailable:"))?.to_string();
         line.split_whitespace().nth(1)?.parse::<u64>().ok()
