@@ -202,11 +202,7 @@ impl Dispatcher {
     }
 
     fn execute_due(&mut self, now: i64) {
-        loop {
-            let Some(i) = (0..self.enabled.len()).find(|&i| self.start(self.enabled[i]) <= now)
-            else {
-                break;
-            };
+        while let Some(i) = (0..self.enabled.len()).find(|&i| self.start(self.enabled[i]) <= now) {
             let p = self.enabled.swap_remove(i);
             self.execute(p, now);
             self.executed.push(p);
