@@ -253,3 +253,30 @@ fn parameter_constraints_select_the_targets() {
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
+
+/// The code cases of `tests/syncs/codes/`: each plan's first line says `expect: CODE
+/// (domain: FILE.ddl)`; building the plan over that domain reports the code.
+#[test]
+fn synchronization_codes() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/syncs/codes");
+    let mut seen = 0;
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_none_or(|e| e != "plan") {
+            continue;
+        }
+        let text = std::fs::read_to_string(&path).unwrap();
+        let first = text.lines().next().unwrap_or_default();
+        let (code, domain) = first
+            .split_once("expect: ")
+            .and_then(|(_, rest)| rest.split_once(" (domain: "))
+            .unwrap_or_else(|| panic!("{}: no expectation", path.display()));
+        let domain = dir.join(domain.trim_end_matches(')'));
+        let (d, p) = builders::load(&domain, &path).unwrap_or_else(|e| panic!("{e:#?}"));
+        let (_, diags) = tgac::ta::lower::lower(Some(&d), &p, &Default::default());
+        assert!(diags.iter().any(|x| x.code == code), "{}: {diags:#?}", path.display());
+        assert!(tgac::diagnostic::lookup(code).is_some(), "{code} explained");
+        seen += 1;
+    }
+    assert_eq!(seen, 5);
+}

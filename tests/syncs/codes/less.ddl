@@ -1,4 +1,4 @@
-// The domain of the code cases: `R.r` acts, `T.t` and `U.u` switch on and off.
+// The code cases' domain: `R.r` acts, `T.t` and `U.u` switch; Act lies during an On of larger parameter.
 DOMAIN Codes {
     TEMPORAL_MODULE temporal_module = [0, 100], 100;
     PAR_TYPE NumericParameterType num = [0, 10];
@@ -9,7 +9,7 @@ DOMAIN Codes {
     }
     COMP_TYPE SingletonStateVariable TType (Off(), On(num), Rest()) {
         VALUE Off() [1, 30] MEETS { On(?b); }
-        VALUE On(?b) [1, 30] MEETS { Off(); Rest(); }
+        VALUE On(?b) [1, +INF] MEETS { Off(); Rest(); }
         VALUE Rest() [0, +INF] MEETS { Off(); }
     }
     COMPONENT R {FLEXIBLE r(functional)} : RType;

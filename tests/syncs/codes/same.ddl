@@ -1,0 +1,24 @@
+// Every On has an Act of the same parameter.
+DOMAIN Codes {
+    TEMPORAL_MODULE temporal_module = [0, 100], 100;
+    PAR_TYPE NumericParameterType num = [0, 10];
+    COMP_TYPE SingletonStateVariable RType (Idle(), Act(num), Rest()) {
+        VALUE Idle() [1, 30] MEETS { Act(?a); }
+        VALUE Act(?a) [1, 30] MEETS { Rest(); }
+        VALUE Rest() [0, +INF] MEETS { Idle(); }
+    }
+    COMP_TYPE SingletonStateVariable TType (Off(), On(num), Rest()) {
+        VALUE Off() [1, 30] MEETS { On(?b); }
+        VALUE On(?b) [1, +INF] MEETS { Off(); Rest(); }
+        VALUE Rest() [0, +INF] MEETS { Off(); }
+    }
+    COMPONENT R {FLEXIBLE r(functional)} : RType;
+    COMPONENT T {FLEXIBLE t(functional)} : TType;
+    COMPONENT U {FLEXIBLE u(functional)} : TType;
+    SYNCHRONIZE T.t {
+        VALUE On(?b) {
+            cd R.r.Act(?a);
+            ?a = ?b;
+        }
+    }
+}
