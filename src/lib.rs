@@ -11,8 +11,10 @@
 
 pub mod cli;
 pub mod diagnostic;
+pub mod exec;
 pub mod export;
 pub mod ir;
+pub mod picture;
 pub mod plan;
 pub mod sema;
 pub mod solver;
