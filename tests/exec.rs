@@ -113,7 +113,8 @@ fn executive_reacts_to_observations() {
     let (d, p) = stnu("dc");
     let net = network(&d, &p);
     let strat = solve(&net).1.unwrap();
-    let (model, ctl) = exec::zone_controller(&net, &net.queries[0], strat, &p, Some(&d), 10).unwrap();
+    let (model, ctl) =
+        exec::zone_controller(&net, &net.queries[0], strat, &p, Some(&d), 10).unwrap();
     let mut ex = Executive::new(ctl, &model);
     assert_eq!(ex.step(0).unwrap(), Step { ended: vec![], next: Next::At(20) });
     ex.observe(15, 0).unwrap();
@@ -192,7 +193,8 @@ fn a_strategy_without_rules_is_e1004() {
     let (d, p) = stnu("dc");
     let net = network(&d, &p);
     let strat = Strategy { player: Player::Controller, states: vec![] };
-    let (model, ctl) = exec::zone_controller(&net, &net.queries[0], strat, &p, Some(&d), 10).unwrap();
+    let (model, ctl) =
+        exec::zone_controller(&net, &net.queries[0], strat, &p, Some(&d), 10).unwrap();
     let err = simulate::simulate(ctl, &model, &SimOptions::default()).unwrap_err();
     assert_eq!(err.code, "E1004", "{err:#?}");
 }
@@ -356,15 +358,20 @@ fn gantt_charts() {
         let out = tgac(&[cmd, ddl, plan, "--gantt", svg.to_str().unwrap(), "--gantt-relations"]);
         assert!(out.status.success(), "{cmd}: {}", String::from_utf8_lossy(&out.stderr));
         let text = std::fs::read_to_string(&svg).unwrap();
-        assert!(text.starts_with("<svg") && text.contains("Work.work") && text.contains("Exec.exec"));
+        assert!(
+            text.starts_with("<svg") && text.contains("Work.work") && text.contains("Exec.exec")
+        );
         assert!(text.contains("c (u)"), "nature's token marked");
         let runs = text.contains("with 20 runs");
         assert_eq!(runs, cmd == "simulate", "{cmd}");
     }
     let net = tmp.join("net");
-    assert!(tgac(&["build", ddl, plan, "--emit", "json", "-o", net.to_str().unwrap()]).status.success());
+    assert!(
+        tgac(&["build", ddl, plan, "--emit", "json", "-o", net.to_str().unwrap()]).status.success()
+    );
     let svg = tmp.join("net.svg");
-    let out = tgac(&["solve", net.join("dc.json").to_str().unwrap(), "--gantt", svg.to_str().unwrap()]);
+    let out =
+        tgac(&["solve", net.join("dc.json").to_str().unwrap(), "--gantt", svg.to_str().unwrap()]);
     assert!(out.status.success());
     assert!(String::from_utf8_lossy(&out.stderr).contains("W1001"));
     assert!(!svg.exists());

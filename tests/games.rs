@@ -997,7 +997,11 @@ fn time_optimum_is_the_worst_closed_loop_play() {
             let (n, qt) = with_time(&net, &q, None, bound).unwrap();
             let obj = Objective::of(&qt);
             let sys = System::new(&n, &[&obj.goal, &obj.bad]).unwrap();
-            assert_eq!(closed_loop_wins(&sys, &obj, &ev.strategy).unwrap(), wins, "{nat} {ctl} {bound}");
+            assert_eq!(
+                closed_loop_wins(&sys, &obj, &ev.strategy).unwrap(),
+                wins,
+                "{nat} {ctl} {bound}"
+            );
         }
     }
 }

@@ -165,7 +165,7 @@ fn lowering_codes() {
 #[test]
 fn build_rejects_unknown_formats() {
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_tgac"))
-        .args(["--error-format", "json", "build", "d.ddl", "p.plan", "--emit", "xml,svg"])
+        .args(["--error-format", "json", "build", "d.ddl", "p.plan", "--emit", "xml,pdf"])
         .output()
         .expect("runs");
     assert_eq!(out.status.code(), Some(1));

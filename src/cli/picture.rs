@@ -51,7 +51,9 @@ pub fn nature_of(plan: &Plan, domain: Option<&crate::ir::Domain>) -> Vec<bool> {
         None => plan
             .timelines
             .iter()
-            .flat_map(|tl| tl.tokens.iter().map(move |t| tl.external || t.controllable == Some(false)))
+            .flat_map(|tl| {
+                tl.tokens.iter().map(move |t| tl.external || t.controllable == Some(false))
+            })
             .collect(),
     }
 }
@@ -76,7 +78,9 @@ pub fn dot_to_svg(dot: &str) -> Result<Vec<u8>, crate::diagnostic::Diagnostic> {
         .spawn()
         .map_err(|e| missing(format!("could not be run here ({e})")))?;
     if let Some(mut stdin) = child.stdin.take() {
-        stdin.write_all(dot.as_bytes()).map_err(|e| missing(format!("did not read its input ({e})")))?;
+        stdin
+            .write_all(dot.as_bytes())
+            .map_err(|e| missing(format!("did not read its input ({e})")))?;
     }
     let out = child.wait_with_output().map_err(|e| missing(format!("failed ({e})")))?;
     if !out.status.success() {

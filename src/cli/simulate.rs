@@ -143,7 +143,10 @@ pub fn run(args: Args, session: &mut Session) -> Option<ExitCode> {
         Ok(Decision::Decided { verdict: Verdict::NotControllable, evidence, .. }) => {
             let mut d = Diagnostic::error(
                 "E1001",
-                format!("the plan `{}` is not controllable: there is no controller to simulate", p.plan.name),
+                format!(
+                    "the plan `{}` is not controllable: there is no controller to simulate",
+                    p.plan.name
+                ),
             )
             .help("`tgac solve --explain` prints nature's counter-play on the plan's tokens");
             if let Some(ev) = evidence {
@@ -161,15 +164,21 @@ pub fn run(args: Args, session: &mut Session) -> Option<ExitCode> {
         Some((b, n, q)) => (n, q, Some(*b)),
         None => (&net, &query, None),
     };
-    let (model, ctl) =
-        match crate::exec::zone_controller(net, query, strategy, &p.plan, domain, args.resolution) {
-            Ok(x) => x,
-            Err(d) if d.code == "E1002" => {
-                session.report([d]);
-                return None;
-            }
-            Err(d) => return internal(session, d),
-        };
+    let (model, ctl) = match crate::exec::zone_controller(
+        net,
+        query,
+        strategy,
+        &p.plan,
+        domain,
+        args.resolution,
+    ) {
+        Ok(x) => x,
+        Err(d) if d.code == "E1002" => {
+            session.report([d]);
+            return None;
+        }
+        Err(d) => return internal(session, d),
+    };
     let sim = SimOptions { runs: args.runs, seed: args.seed, nature: args.nature.mode() };
     match simulate::simulate(ctl, &model, &sim) {
         Ok(report) => {
@@ -201,17 +210,18 @@ fn run_dispatcher(
         .help("use `--controller zones` with `--objective time`")]);
         return None;
     }
-    let (ctl, controllable) = match stnu_controller(plan, domain, &args.lowering.options(), args.resolution) {
-        Stnu::Controller(c, k) => (c, k),
-        Stnu::NotControllable(d) => {
-            session.report([d]);
-            return None;
-        }
-        Stnu::NotStnu(reasons) => {
-            session.report(reasons);
-            return None;
-        }
-    };
+    let (ctl, controllable) =
+        match stnu_controller(plan, domain, &args.lowering.options(), args.resolution) {
+            Stnu::Controller(c, k) => (c, k),
+            Stnu::NotControllable(d) => {
+                session.report([d]);
+                return None;
+            }
+            Stnu::NotStnu(reasons) => {
+                session.report(reasons);
+                return None;
+            }
+        };
     let model = crate::exec::plan_model(plan, Some(domain), &controllable, args.resolution);
     let sim = SimOptions { runs: args.runs, seed: args.seed, nature: args.nature.mode() };
     match simulate::simulate(ctl, &model, &sim) {
@@ -225,7 +235,13 @@ fn run_dispatcher(
 }
 
 /// `--gantt`: the plan with the runs' ends.
-fn draw(args: &Args, plan: &crate::ir::Plan, model: &PlanModel, report: &Report, session: &mut Session) {
+fn draw(
+    args: &Args,
+    plan: &crate::ir::Plan,
+    model: &PlanModel,
+    report: &Report,
+    session: &mut Session,
+) {
     let nature = model.tokens.iter().map(|t| !t.controllable).collect();
     let runs = report
         .runs
@@ -297,7 +313,11 @@ fn print_report(args: &Args, model: &PlanModel, report: &Report, bound: Option<i
             let s = &report.summary;
             out!(
                 "{} runs, every constraint met: completion mean {:.2} ± {:.2} (variance), min {}, max {}",
-                s.runs, s.mean, s.variance, s.min, s.max
+                s.runs,
+                s.mean,
+                s.variance,
+                s.min,
+                s.max
             );
         }
     }

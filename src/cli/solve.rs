@@ -128,7 +128,10 @@ pub fn run(args: Args, session: &mut Session) -> Option<ExitCode> {
     if loaded.plans.len() == 1 {
         gantt(&args, &loaded, session);
     } else if args.gantt.gantt.is_some() {
-        session.report([Diagnostic::warning("W1001", "--gantt draws a plan; a network file has none")]);
+        session.report([Diagnostic::warning(
+            "W1001",
+            "--gantt draws a plan; a network file has none",
+        )]);
     }
     // The time objective is solved on zones.
     if !time && let Some(done) = super::solve_stnu::run(&args, &loaded, session) {
@@ -166,7 +169,13 @@ pub fn run(args: Args, session: &mut Session) -> Option<ExitCode> {
         progress.clear();
         return match outcome {
             Ok(solver::optimal::TimeOutcome::Plain(d)) => report(&args, &d, None, session),
-            Ok(solver::optimal::TimeOutcome::Optimal { bound, evidence: ev, stats, solves, .. }) => {
+            Ok(solver::optimal::TimeOutcome::Optimal {
+                bound,
+                evidence: ev,
+                stats,
+                solves,
+                ..
+            }) => {
                 let d = Decision::Decided {
                     verdict: Verdict::Controllable,
                     stats,

@@ -103,7 +103,10 @@ impl Controller for StnuController {
                 self.pending.extend_from_slice(executed);
                 Ok(())
             }
-            Err(v) => Err(Diagnostic::error("E1005", format!("the dispatcher refuses the event: {}", v.message))),
+            Err(v) => Err(Diagnostic::error(
+                "E1005",
+                format!("the dispatcher refuses the event: {}", v.message),
+            )),
         }
     }
 

@@ -116,9 +116,10 @@ impl PlanModel {
                 }
                 let contingent = match tl.external {
                     true => t.duration,
-                    false => {
-                        stn.contingent_links().find(|c| c.token == Some(g)).map_or(t.duration, |c| c.bounds)
-                    }
+                    false => stn
+                        .contingent_links()
+                        .find(|c| c.token == Some(g))
+                        .map_or(t.duration, |c| c.bounds),
                 };
                 let observed_end = if tl.external { t.end } else { Interval::ANY_NONNEG };
                 tokens.push(TokenInfo {
@@ -146,7 +147,10 @@ impl PlanModel {
 /// ([`crate::solver::optimal`]): every planned timeline in its last token (or past
 /// it), i.e. the locations that the end of its second-to-last token leads to, and
 /// every location after them. `None` when some token has no edge (E1002).
-pub fn makespan_target(net: &crate::ta::Network, plan: &Plan) -> Result<crate::ta::Prop, Diagnostic> {
+pub fn makespan_target(
+    net: &crate::ta::Network,
+    plan: &Plan,
+) -> Result<crate::ta::Prop, Diagnostic> {
     use crate::ta::Prop;
     let edges = zone::token_edges(net, plan)?;
     let mut conj = Vec::new();

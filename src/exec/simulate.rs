@@ -206,7 +206,10 @@ fn run<C: Controller>(
             }
         }
     }
-    Err(Diagnostic::error("E1007", format!("internal error: a run took more than {MAX_STEPS} steps")))
+    Err(Diagnostic::error(
+        "E1007",
+        format!("internal error: a run took more than {MAX_STEPS} steps"),
+    ))
 }
 
 fn finish<C: Controller>(ex: &Executive<C>, model: &PlanModel) -> Run {

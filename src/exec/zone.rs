@@ -273,12 +273,9 @@ impl<'n> ZoneController<'n> {
     }
 
     fn violation(&self, what: String) -> Diagnostic {
-        Diagnostic::error(
-            "E1003",
-            format!("internal error: under the checked controller, {what}"),
-        )
-        .note(format!("in {}", self.describe()))
-        .help("this is a bug of tgac; please report it with the plan and the seed")
+        Diagnostic::error("E1003", format!("internal error: under the checked controller, {what}"))
+            .note(format!("in {}", self.describe()))
+            .help("this is a bug of tgac; please report it with the plan and the seed")
     }
 
     fn no_rule(&self, what: String) -> Diagnostic {
@@ -303,7 +300,8 @@ impl<'n> ZoneController<'n> {
     /// Ticks of waiting until a take zone begins, or the invariant stops time.
     fn next_wake(&self) -> Option<i64> {
         let info = &self.infos[self.cur];
-        let mut best = if info.can_delay { window(&info.inv, &self.v, self.scale)?.1 } else { Some(0) };
+        let mut best =
+            if info.can_delay { window(&info.inv, &self.v, self.scale)?.1 } else { Some(0) };
         if let Some(i) = info.rules {
             for r in &self.strat.states[i].rules {
                 if r.action == Action::Wait {
@@ -387,7 +385,9 @@ impl Controller for ZoneController<'_> {
                     }
                 }
                 None => {
-                    return Err(self.no_rule("the strategy has no rule for the state reached".into()));
+                    return Err(
+                        self.no_rule("the strategy has no rule for the state reached".into())
+                    );
                 }
             }
         }
@@ -413,7 +413,8 @@ fn holds(cs: &[Constraint], v: &[i64], scale: i64) -> bool {
 
 fn dbm_contains(z: &Dbm, v: &[i64], scale: i64) -> bool {
     let n = z.dim();
-    !z.is_empty() && (0..n).all(|i| (0..n).all(|j| i == j || admits(z.get(i, j), v[i] - v[j], scale)))
+    !z.is_empty()
+        && (0..n).all(|i| (0..n).all(|j| i == j || admits(z.get(i, j), v[i] - v[j], scale)))
 }
 
 fn fed_contains(f: &Federation, v: &[i64], scale: i64) -> bool {

@@ -113,7 +113,8 @@ fn draw(
                 Rectangle::new([(lo, y + 0.22), (e.max(lo), y + 0.78)], dark.stroke_width(2)),
             ])?;
             let t = &tl.tokens[k];
-            let name = if nature(g) && !tl.external { format!("{} (u)", t.id) } else { t.id.clone() };
+            let name =
+                if nature(g) && !tl.external { format!("{} (u)", t.id) } else { t.id.clone() };
             let (bx, by) = chart.backend_coord(&(lo, y + 0.78));
             root.draw(&Text::new(name, (bx + 2, by - 15), ("sans-serif", 10)))?;
         }

@@ -57,7 +57,11 @@ pub fn check_strategy(game: &Game, strat: &Strategy) -> Result<(), Diagnostic> {
 }
 
 /// Whether `strat` (the controller's) wins `obj` on the closed loop with `sys`.
-pub fn closed_loop_wins(sys: &System, obj: &Objective, strat: &Strategy) -> Result<bool, Diagnostic> {
+pub fn closed_loop_wins(
+    sys: &System,
+    obj: &Objective,
+    strat: &Strategy,
+) -> Result<bool, Diagnostic> {
     closed_loop(sys, obj, strat).map(|(ok, _, _)| ok)
 }
 

@@ -19,8 +19,8 @@ use super::game::{Objective, Stats};
 use super::semantics::System;
 use super::{Decision, Rendered, check};
 use crate::diagnostic::Diagnostic;
-use crate::ta::{Clock, ClockAtom, Network, Prop, Query, Rel};
 use crate::source::Origin;
+use crate::ta::{Clock, ClockAtom, Network, Prop, Query, Rel};
 
 /// The largest bound tried before giving up (E0631): the zones' constant limit (E0610).
 pub const MAX_BOUND: i64 = (1 << 29) - 1;
@@ -29,7 +29,14 @@ pub const MAX_BOUND: i64 = (1 << 29) - 1;
 pub enum TimeOutcome {
     /// The least worst-case time to the goal, with the checked strategy of the
     /// game `goal ∧ t ≤ bound` on `net` (the network with the clock `t`).
-    Optimal { bound: i64, net: Network, query: Query, evidence: Rendered, stats: Stats, solves: usize },
+    Optimal {
+        bound: i64,
+        net: Network,
+        query: Query,
+        evidence: Rendered,
+        stats: Stats,
+        solves: usize,
+    },
     /// The plain game was not won, or a limit stopped it: the plain decision.
     Plain(Decision),
 }
@@ -134,7 +141,8 @@ pub fn time_optimal(
         }
     }
     let (n, q) = with_time(net, query, target, hi)?;
-    let Decision::Decided { evidence: Some(evidence), stats, .. } = super::decide(&n, &q, opts, true)?
+    let Decision::Decided { evidence: Some(evidence), stats, .. } =
+        super::decide(&n, &q, opts, true)?
     else {
         return unknown(opts);
     };
@@ -182,6 +190,7 @@ fn strip_clock(n: &Network) -> Network {
 /// The largest constant of invariants and clock guards (the horizon of a plan).
 fn largest_constant(net: &Network) -> i64 {
     let inv = net.automata.iter().flat_map(|a| a.locations.iter()).flat_map(|l| l.invariant.iter());
-    let guards = net.automata.iter().flat_map(|a| a.edges.iter()).flat_map(|e| e.guard.clocks.iter());
+    let guards =
+        net.automata.iter().flat_map(|a| a.edges.iter()).flat_map(|e| e.guard.clocks.iter());
     inv.map(|u| u.bound.abs()).chain(guards.map(|g| g.constant.abs())).max().unwrap_or(0)
 }
