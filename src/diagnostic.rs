@@ -171,6 +171,7 @@ pub fn registry() -> impl Iterator<Item = &'static CodeInfo> {
         crate::ir::CODES,
         crate::ta::CODES,
         crate::solver::CODES,
+        crate::planner::CODES,
     ]
     .into_iter()
     .flatten()

@@ -13,6 +13,7 @@ pub mod diagnostic;
 pub mod export;
 pub mod ir;
 pub mod plan;
+pub mod planner;
 pub mod sema;
 pub mod solver;
 pub mod source;

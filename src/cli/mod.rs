@@ -12,6 +12,7 @@ mod explain;
 mod fmt;
 pub mod io;
 mod load;
+mod plan;
 pub mod solve;
 
 use crate::diagnostic::{self, Diagnostic};
@@ -54,6 +55,8 @@ pub enum Command {
     Build(build::Args),
     /// Solve the control query of a network (or a domain and a plan).
     Solve(solve::Args),
+    /// Plan a problem over its domain: write a flexible plan.
+    Plan(plan::Args),
     /// Print what a stage makes of files: tokens, syntax tree, resolved model, ir.
     Dump(dump::Args),
     /// Print a file in canonical layout (or check that it is).
@@ -127,6 +130,12 @@ pub fn main() -> ExitCode {
         Command::Dump(args) => dump::run(args, &mut session),
         Command::Fmt(args) => fmt::run(args, &mut session),
         Command::Build(args) => build::run(args, &mut session),
+        Command::Plan(args) => {
+            if let Some(code) = plan::run(args, &mut session) {
+                session.flush();
+                return code;
+            }
+        }
         Command::Solve(args) => {
             if let Some(code) = solve::run(args, &mut session) {
                 session.flush();

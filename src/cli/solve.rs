@@ -88,7 +88,11 @@ macro_rules! out {
 
 /// Runs the command; `Some(code)` overrides the session's exit code.
 pub fn run(args: Args, session: &mut Session) -> Option<ExitCode> {
-    let net = load_network(&args.files, &args.lowering.options(), session)?;
+    let net = if args.files.len() == 2 && super::plan::is_problem(&args.files[1]) {
+        network_of_problem(&args, session)?
+    } else {
+        load_network(&args.files, &args.lowering.options(), session)?
+    };
     let query = match pick_query(&net, args.query) {
         Ok(q) => q.clone(),
         Err(d) => {
@@ -230,6 +234,17 @@ pub fn load_network(
             None
         }
     }
+}
+
+/// `tgac solve DOMAIN PROBLEM.pdl`: plans first (a controllable plan when one is
+/// found within the limits), then lowers the plan.
+fn network_of_problem(args: &Args, session: &mut Session) -> Option<Network> {
+    let opts = args.lowering.options();
+    let (domain, plan) =
+        super::plan::plan_for_solve(&args.files, &opts.uncontrollable, args.timeout, session)?;
+    let (net, diags) = crate::ta::lower::lower(Some(&domain), &plan, &opts);
+    session.report(diags);
+    if session.has_errors() { None } else { net }
 }
 
 fn unsupported() -> Diagnostic {

@@ -1,0 +1,269 @@
+//! `tgac plan DOMAIN.ddl PROBLEM.pdl -o PLAN [--to tgac|platinum]`: plans the problem
+//! (see `crate::planner`) and writes the plan in tgac's PLAN unit or PLATINUm's plan
+//! text; `--format json` prints what was found. Also the first half of
+//! `tgac solve DOMAIN PROBLEM.pdl` ([`plan_for_solve`]).
+//!
+//! Exit status: 0 with a plan, 1 when no plan exists or the input is wrong, 3 when a
+//! limit stopped the search.
+
+use super::{ErrorFormat, Session};
+use crate::diagnostic::Diagnostic;
+use crate::ir;
+use crate::planner::{self, Executable, Model, Outcome, Stats};
+use crate::syntax::{self, ast};
+use std::io::IsTerminal;
+use std::path::PathBuf;
+use std::process::ExitCode;
+use std::time::Duration;
+
+#[derive(clap::Args, Debug)]
+pub struct Args {
+    /// The domain (.ddl) and the problem (.pdl).
+    #[arg(required = true, num_args = 2, value_name = "DOMAIN PROBLEM")]
+    pub files: Vec<PathBuf>,
+    /// Where to write the plan (printed on stdout when absent).
+    #[arg(short, long, value_name = "PLAN")]
+    pub output: Option<PathBuf>,
+    /// The plan syntax to write.
+    #[arg(long, value_enum, default_value_t = super::convert::Syntax::Tgac)]
+    pub to: super::convert::Syntax,
+    #[command(flatten)]
+    pub search: SearchArgs,
+    /// Values whose ends nature decides (as for `build` and `solve`): the plan is
+    /// searched until it is dynamically controllable with them left to nature.
+    #[arg(long, value_delimiter = ',')]
+    pub uncontrollable: Vec<String>,
+    /// What to print: a summary line, or one JSON object (status, tokens, statistics).
+    #[arg(long, value_enum, default_value_t = super::solve::Format::Human)]
+    pub format: super::solve::Format,
+}
+
+/// How the planner searches (shared by `plan` and `solve DOMAIN PROBLEM`).
+#[derive(clap::Args, Debug, Default)]
+pub struct SearchArgs {
+    /// Stop planning after this many seconds.
+    #[arg(long, value_name = "SECONDS")]
+    pub timeout: Option<f64>,
+    /// Stop after this many partial plans.
+    #[arg(long, value_name = "N")]
+    pub max_nodes: Option<u64>,
+    /// Break ties between resolvers pseudo-randomly with this seed.
+    #[arg(long)]
+    pub seed: Option<u64>,
+    /// Take the first consistent plan, without checking that it is dynamically
+    /// controllable (as PLATINUm does).
+    #[arg(long)]
+    pub accept_uncontrollable: bool,
+}
+
+pub fn run(args: Args, session: &mut Session) -> Option<ExitCode> {
+    let name = args.output.as_ref().and_then(|p| p.file_stem()).map_or_else(
+        || "plan".to_string(),
+        |s| s.to_string_lossy().replace(['.', '-'], "_"),
+    );
+    let (outcome, _) =
+        plan_files(&args.files, &args.uncontrollable, &args.search, &name, session)?;
+    let code = exit_code(&outcome);
+    if let Some(p) = &outcome.plan {
+        let text = match args.to {
+            super::convert::Syntax::Tgac => crate::plan::write_unit(&p.plan),
+            super::convert::Syntax::Platinum => crate::plan::write_platinum(&p.plan),
+        };
+        match &args.output {
+            Some(path) => {
+                if let Err(d) = super::io::write_atomic(path, text.as_bytes(), &args.files) {
+                    session.report([d]);
+                }
+            }
+            None if args.format == super::solve::Format::Human => print!("{text}"),
+            None => {}
+        }
+    }
+    report(&args, &outcome);
+    code
+}
+
+fn exit_code(o: &Outcome) -> Option<ExitCode> {
+    if o.plan.is_none() && o.diagnostics.iter().any(|d| d.code == "E0904") {
+        return Some(ExitCode::from(3));
+    }
+    None
+}
+
+fn report(args: &Args, o: &Outcome) {
+    let status = match &o.plan {
+        Some(_) => "planned",
+        None if o.diagnostics.iter().any(|d| d.code == "E0904") => "stopped",
+        None => "no plan",
+    };
+    match args.format {
+        super::solve::Format::Human => {
+            if let Some(p) = &o.plan {
+                let tokens: usize = p.plan.timelines.iter().map(|t| t.tokens.len()).sum();
+                let exec = match p.executable {
+                    Executable::Controllable => "dynamically controllable",
+                    Executable::NotChecked => "controllability not checked",
+                    Executable::NotControllable => "not dynamically controllable",
+                };
+                eprintln!("{status}: {tokens} tokens, {exec}");
+            } else {
+                eprintln!("{status}");
+            }
+            eprintln!("  {}", stats_line(&o.stats));
+        }
+        super::solve::Format::Json => {
+            let mut v = serde_json::json!({ "status": status, "stats": o.stats });
+            if let Some(p) = &o.plan {
+                v["executable"] = serde_json::to_value(p.executable).unwrap_or_default();
+                v["tokens"] = tokens_json(&p.plan);
+                v["relations"] = p.plan.relations.len().into();
+                if let Some(out) = &args.output {
+                    v["file"] = out.display().to_string().into();
+                }
+            }
+            let codes: Vec<&str> = o.diagnostics.iter().map(|d| d.code.as_str()).collect();
+            v["codes"] = codes.into();
+            println!("{v}");
+        }
+    }
+}
+
+fn tokens_json(plan: &ir::Plan) -> serde_json::Value {
+    plan.timelines
+        .iter()
+        .flat_map(|tl| {
+            tl.tokens.iter().map(move |t| {
+                serde_json::json!({
+                    "timeline": tl.name, "id": t.id, "value": t.value, "params": t.params,
+                    "end": [t.end.lb, t.end.ub], "duration": [t.duration.lb, t.duration.ub],
+                    "nature": t.controllable == Some(false) || tl.external,
+                })
+            })
+        })
+        .collect()
+}
+
+pub fn stats_line(s: &Stats) -> String {
+    format!(
+        "{} partial plans, {} pruned, {} dead ends, {} plans ({} rejected as not controllable, {} checks in {:.3} s), {:.3} s",
+        s.nodes, s.pruned, s.dead_ends, s.plans, s.rejected, s.dc_checks, s.dc_seconds, s.seconds
+    )
+}
+
+/// Reads, checks and plans `DOMAIN PROBLEM`; the diagnostics go into the session.
+/// Returns the outcome with the grounded domain, or `None` when the input is wrong.
+pub fn plan_files(
+    files: &[PathBuf],
+    uncontrollable: &[String],
+    search: &SearchArgs,
+    name: &str,
+    session: &mut Session,
+) -> Option<(Outcome, ir::Domain)> {
+    let mut parsed = Vec::new();
+    for path in files {
+        match super::io::read_source(&mut session.sources, path) {
+            Ok(id) => {
+                let (tree, diags) = syntax::parse(id, &session.sources.get(id).text);
+                session.report(diags);
+                parsed.push((id, tree));
+            }
+            Err(d) => session.report([d]),
+        }
+    }
+    if session.has_errors() {
+        return None;
+    }
+    let named: Vec<(&str, &ast::File)> =
+        parsed.iter().map(|(id, f)| (session.sources.get(*id).name.as_str(), f)).collect();
+    let checked = crate::sema::check_units(&named);
+    session.report(checked.diagnostics);
+    if session.has_errors() {
+        return None;
+    }
+    let items = || parsed.iter().flat_map(|(_, f)| &f.items);
+    let problems: Vec<&ast::Problem> = items()
+        .filter_map(|i| if let ast::Item::Problem(p) = i { Some(p) } else { None })
+        .collect();
+    let domains: Vec<&ast::Domain> =
+        items().filter_map(|i| if let ast::Item::Domain(d) = i { Some(d) } else { None }).collect();
+    let ([problem], [domain_ast]) = (problems.as_slice(), domains.as_slice()) else {
+        session.report([Diagnostic::error(
+            "E0908",
+            format!(
+                "expected one domain and one problem, found {} domain(s) and {} problem(s)",
+                domains.len(),
+                problems.len()
+            ),
+        )
+        .help("tgac plan DOMAIN.ddl PROBLEM.pdl")]);
+        return None;
+    };
+    let hir = checked.domains.iter().find(|h| h.name == domain_ast.name.text)?;
+    let (domain, diags) = crate::sema::lower_domain(hir);
+    session.report(diags);
+    let domain = domain?;
+    let model = Model::new(domain_ast, hir, &domain, problem);
+    let mut progress = Progress { shown: false };
+    let mut hook = |s: &Stats| progress.show(s);
+    let tty = std::io::stderr().is_terminal() && session.error_format == ErrorFormat::Human;
+    let mut opts = planner::Options {
+        uncontrollable: uncontrollable.to_vec(),
+        timeout: search.timeout.map(Duration::from_secs_f64),
+        max_nodes: search.max_nodes,
+        seed: search.seed,
+        accept_uncontrollable: search.accept_uncontrollable,
+        name: name.to_string(),
+        progress: if tty { Some(&mut hook) } else { None },
+    };
+    let mut outcome = planner::plan(&model, &mut opts);
+    progress.clear();
+    session.report(std::mem::take(&mut outcome.diagnostics));
+    Some((outcome, domain))
+}
+
+/// Is this file (by its first word) a PDL problem?
+pub fn is_problem(path: &std::path::Path) -> bool {
+    let Ok(text) = std::fs::read_to_string(path) else { return false };
+    text.lines()
+        .map(str::trim)
+        .find(|l| !l.is_empty() && !l.starts_with("//"))
+        .is_some_and(|l| l.starts_with("PROBLEM"))
+}
+
+/// `tgac solve DOMAIN PROBLEM.pdl`: the plan of the problem (controllable if one is
+/// found), for the solve to lower and decide.
+pub fn plan_for_solve(
+    files: &[PathBuf],
+    uncontrollable: &[String],
+    timeout: Option<f64>,
+    session: &mut Session,
+) -> Option<(ir::Domain, ir::Plan)> {
+    let search = SearchArgs { timeout, ..SearchArgs::default() };
+    let (outcome, domain) = plan_files(files, uncontrollable, &search, "plan", session)?;
+    let p = outcome.plan?;
+    eprintln!("planned: {}", stats_line(&outcome.stats));
+    Some((domain, p.plan))
+}
+
+struct Progress {
+    shown: bool,
+}
+
+impl Progress {
+    fn show(&mut self, s: &Stats) {
+        if s.seconds < 1.0 {
+            return;
+        }
+        self.shown = true;
+        eprint!(
+            "\r\x1b[2Kplanning: {} partial plans, {} complete, {} rejected, {:.1} s",
+            s.nodes, s.plans, s.rejected, s.seconds
+        );
+    }
+
+    fn clear(&mut self) {
+        if self.shown {
+            eprint!("\r\x1b[2K");
+        }
+    }
+}

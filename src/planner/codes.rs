@@ -1,0 +1,91 @@
+//! Codes of the planner (E0901-E0949, W0901-W0919).
+
+use crate::diagnostic::CodeInfo;
+
+pub const CODES: &[CodeInfo] = &[
+    CodeInfo {
+        code: "E0901",
+        title: "a goal cannot be met within the horizon",
+        explanation: "The goal's `AT [start] [end] [duration]` bounds, its value's duration in the \
+                      domain and the horizon of the temporal module cannot hold together: no token \
+                      of that value fits in `[0, horizon]` where the goal asks for it. Widen the \
+                      goal's bounds or the horizon.",
+    },
+    CodeInfo {
+        code: "E0902",
+        title: "no path of transitions leads to a goal",
+        explanation: "On the goal's timeline, no sequence of value transitions (the MEETS lists of \
+                      the domain) leads from the values of the timeline's facts to the goal's value \
+                      (nor from the goal's value to the facts when the goal could come first). The \
+                      planner can only reach values by transitions.",
+    },
+    CodeInfo {
+        code: "E0903",
+        title: "no plan exists",
+        explanation: "The search explored every resolver of every flaw and found no consistent \
+                      plan. The message names the goal whose refinement failed deepest in the \
+                      search, and the flaw that had no consistent resolver (a synchronization \
+                      that cannot be satisfied, a token with no place on its timeline, a gap that \
+                      no path of transitions can fill in the time left).",
+    },
+    CodeInfo {
+        code: "E0904",
+        title: "planning stopped by a limit",
+        explanation: "`--timeout` (or the node limit) ended the search before it found a plan or \
+                      proved that none exists. Nothing was written. Raise the limit, or simplify \
+                      the problem.",
+    },
+    CodeInfo {
+        code: "E0905",
+        title: "no dynamically controllable plan found",
+        explanation: "The planner found consistent plans, but none that is dynamically \
+                      controllable with the values that nature decides (`--uncontrollable` and the \
+                      domain's `<u>` values), within the limits. The message says how many \
+                      consistent plans were rejected and why. `--accept-uncontrollable` takes the \
+                      first consistent plan instead, as PLATINUm does.",
+    },
+    CodeInfo {
+        code: "E0906",
+        title: "an observed timeline cannot be completed",
+        explanation: "Observed (external) timelines are given by the problem's facts, never \
+                      planned. Where the facts leave a gap (before the first fact, between two \
+                      facts, after the last one), the planner fills it with the values that the \
+                      MEETS lists force. This gap has no completion by at most three values: the \
+                      problem must give the timeline's values there.",
+    },
+    CodeInfo {
+        code: "E0907",
+        title: "an observed timeline has several completions",
+        explanation: "A gap between the facts of an observed timeline could be filled by more than \
+                      one shortest sequence of values; the planner does not choose what nature \
+                      does. Give the missing facts in the problem.",
+    },
+    CodeInfo {
+        code: "E0908",
+        title: "the planner needs a domain and a problem",
+        explanation: "`tgac plan` and `tgac solve DOMAIN PROBLEM.pdl` take one domain (.ddl) and \
+                      one problem (.pdl) of that domain.",
+    },
+    CodeInfo {
+        code: "E0909",
+        title: "the controllability check failed",
+        explanation: "Lowering or solving a candidate plan failed (for example an \
+                      `--uncontrollable` entry names no value of the domain). The diagnostics of \
+                      the lowering follow.",
+    },
+    CodeInfo {
+        code: "W0901",
+        title: "a parameter constraint is ignored by the planner",
+        explanation: "The planner's parameter store keeps equalities, disequalities and orderings \
+                      between single variables and constants. A linear constraint with several \
+                      terms is not represented, so the plan may violate it.",
+    },
+    CodeInfo {
+        code: "W0902",
+        title: "gaps of an observed timeline were completed",
+        explanation: "The problem leaves gaps between the facts of an observed timeline (the GOAC \
+                      problems with 2-4 windows list `Visible` windows and nothing between them). \
+                      The planner filled each gap with the only values its MEETS lists allow (here \
+                      `None`) and says so. PLATINUm refuses such problems.",
+    },
+];

@@ -1,0 +1,564 @@
+//! The planner: a domain and a problem in, a flexible plan ([`ir::Plan`]) out, with
+//! statistics and diagnostics. A timeline-based planner in the style of
+//! APSI-TRF/PLATINUm: partial-plan refinement ([`search`]) over an incremental
+//! simple temporal network ([`stn`]) and a parameter store ([`params`]), with
+//! complete depth-first backtracking. Plans that nature could break are rejected
+//! by the exact controllability check of [`controllability`] until one holds (or
+//! the first consistent plan is taken with [`Options::accept_uncontrollable`]).
+
+mod codes;
+pub mod controllability;
+pub mod model;
+mod output;
+pub mod params;
+pub mod search;
+pub mod stn;
+
+use crate::diagnostic::{Diagnostic, Severity};
+use crate::ir;
+use controllability::Controllability;
+pub use codes::CODES;
+pub use model::Model;
+use search::{Choice, Flaw, Node};
+use serde::Serialize;
+use std::time::{Duration, Instant};
+
+#[derive(Default)]
+pub struct Options<'a> {
+    /// Values whose ends nature decides (as `--uncontrollable` takes them).
+    pub uncontrollable: Vec<String>,
+    pub timeout: Option<Duration>,
+    /// Stop after this many search nodes.
+    pub max_nodes: Option<u64>,
+    /// Break ties between resolvers pseudo-randomly with this seed.
+    pub seed: Option<u64>,
+    /// Take the first consistent plan, controllable or not.
+    pub accept_uncontrollable: bool,
+    /// Name of the plan written.
+    pub name: String,
+    pub progress: Option<&'a mut dyn FnMut(&Stats)>,
+}
+
+#[derive(Clone, Debug, Default, Serialize)]
+pub struct Stats {
+    /// Partial plans made (resolvers applied).
+    pub nodes: u64,
+    /// Resolvers pruned by an inconsistency.
+    pub pruned: u64,
+    /// Flaws left with no consistent resolver (dead ends).
+    pub dead_ends: u64,
+    /// Complete plans found.
+    pub plans: u64,
+    /// Complete plans rejected as not dynamically controllable.
+    pub rejected: u64,
+    /// Controllability checks and the time they took.
+    pub dc_checks: u64,
+    pub dc_seconds: f64,
+    /// Bound tightenings of the temporal network.
+    pub propagations: u64,
+    pub seconds: f64,
+}
+
+/// Whether the plan is known to be dynamically controllable.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Executable {
+    Controllable,
+    /// Taken with `--accept-uncontrollable` without (or despite) the check.
+    NotChecked,
+    NotControllable,
+}
+
+pub struct Planned {
+    pub plan: ir::Plan,
+    pub executable: Executable,
+}
+
+pub struct Outcome {
+    pub plan: Option<Planned>,
+    pub stats: Stats,
+    pub diagnostics: Vec<Diagnostic>,
+}
+
+/// Plans `model` (see the module documentation).
+pub fn plan(model: &Model, opts: &mut Options) -> Outcome {
+    let started = Instant::now();
+    let mut diags = model.warnings.clone();
+    let mut stats = Stats::default();
+    diags.extend(prechecks(model));
+    if crate::diagnostic::has_errors(&diags) {
+        return Outcome { plan: None, stats, diagnostics: diags };
+    }
+    let root = match initial(model, &mut diags) {
+        Some(n) => n,
+        None => return Outcome { plan: None, stats, diagnostics: diags },
+    };
+    let mut search = Search { model, opts, stats: &mut stats, started, deepest: None, rng: 0 };
+    search.rng = search.opts.seed.unwrap_or(0).wrapping_mul(6364136223846793005) | 1;
+    let result = search.run(root);
+    stats.seconds = started.elapsed().as_secs_f64();
+    match result {
+        Ok(p) => Outcome { plan: Some(p), stats, diagnostics: diags },
+        Err(d) => {
+            diags.extend(d);
+            Outcome { plan: None, stats, diagnostics: diags }
+        }
+    }
+}
+
+/// Goals that cannot be met whatever the search does: E0901, E0902.
+fn prechecks(m: &Model) -> Vec<Diagnostic> {
+    let mut out = Vec::new();
+    for e in m.elements.iter().filter(|e| e.goal) {
+        let mut s = stn::Stn::new(m.horizon);
+        let (a, b) = (s.add_point(), s.add_point());
+        let dur = m.domain.state_vars[e.sv].values[e.value].duration;
+        let fits = s.restrict(a, e.start).is_ok()
+            && s.restrict(b, e.end).is_ok()
+            && s.constrain(a, b, dur).is_ok()
+            && s.constrain(a, b, e.duration).is_ok();
+        let sv = &m.domain.state_vars[e.sv];
+        if !fits {
+            out.push(
+                Diagnostic::error(
+                    "E0901",
+                    format!(
+                        "goal `{}` ({}.{}) cannot be met within the horizon [0, {}]",
+                        e.id,
+                        sv.qualified_name(),
+                        sv.values[e.value].name,
+                        m.horizon
+                    ),
+                )
+                .at(e.span, "this goal")
+                .note(format!(
+                    "start {}, end {}, duration {} and the value's duration {dur} leave no time for it",
+                    e.start, e.end, e.duration
+                )),
+            );
+            continue;
+        }
+        if !reachable(m, e) {
+            out.push(
+                Diagnostic::error(
+                    "E0902",
+                    format!(
+                        "no path of transitions leads to goal `{}` ({}.{})",
+                        e.id,
+                        sv.qualified_name(),
+                        sv.values[e.value].name
+                    ),
+                )
+                .at(e.span, "this goal cannot be reached")
+                .help("the MEETS lists of the goal's timeline never lead from its facts to this value"),
+            );
+        }
+    }
+    out
+}
+
+fn reachable(m: &Model, goal: &model::Element) -> bool {
+    let facts: Vec<&model::Element> =
+        m.elements.iter().filter(|e| !e.goal && e.sv == goal.sv).collect();
+    if facts.is_empty() {
+        return true;
+    }
+    let n = m.domain.state_vars[goal.sv].values.len();
+    let reach = |from: usize, to: usize| {
+        let mut seen = vec![false; n];
+        let mut stack = vec![from];
+        while let Some(v) = stack.pop() {
+            if v == to && v != from {
+                return true;
+            }
+            for t in &m.transitions[goal.sv][v] {
+                if t.to == to {
+                    return true;
+                }
+                if !seen[t.to] {
+                    seen[t.to] = true;
+                    stack.push(t.to);
+                }
+            }
+        }
+        false
+    };
+    let anchored = facts.iter().any(|f| f.start.ub == Some(0));
+    facts.iter().any(|f| f.value == goal.value || reach(f.value, goal.value))
+        || (!anchored && facts.iter().any(|f| reach(goal.value, f.value)))
+}
+
+/// The root partial plan: facts on their timelines, goals pending, observed
+/// timelines completed (W0902, E0906, E0907), the problem's relations.
+fn initial(m: &Model, diags: &mut Vec<Diagnostic>) -> Option<Node> {
+    let mut node = Node::new(m);
+    let mut map = Vec::new();
+    for (i, e) in m.elements.iter().enumerate() {
+        let t = node.new_token(m, e.sv, e.value, e.goal.then_some(i)).ok();
+        let ok = t.is_some_and(|t| element_bounds(&mut node, m, t, i).is_ok());
+        let Some(t) = t.filter(|_| ok) else {
+            diags.push(
+                Diagnostic::error("E0903", format!("no plan exists: `{}` cannot hold", e.id))
+                    .at(e.span, "its bounds or parameters are inconsistent"),
+            );
+            return None;
+        };
+        map.push(t);
+    }
+    let mut facts: Vec<(i64, usize)> = m
+        .elements
+        .iter()
+        .enumerate()
+        .filter(|(_, e)| !e.goal)
+        .map(|(i, e)| (e.start.lb, map[i]))
+        .collect();
+    facts.sort();
+    for (_, t) in facts {
+        let sv = node.toks[t].sv;
+        let pos = node.seqs[sv].len();
+        if node.place(m, t, pos).is_err() {
+            diags.push(
+                Diagnostic::error("E0903", "no plan exists: the facts of a timeline overlap")
+                    .at(m.elements[node.toks[t].element.unwrap_or(0)].span, "this fact"),
+            );
+            return None;
+        }
+        node.toks[t].synced = true;
+        if pos == 0 && node.stn.bounds(node.toks[t].start).ub == Some(0) {
+            node.head_done[sv] = true;
+        }
+    }
+    for r in &m.relations {
+        if node.relate(r, &map).is_err() {
+            diags.push(Diagnostic::error(
+                "E0903",
+                format!("no plan exists: the problem's relation {} cannot hold", r.name),
+            ));
+            return None;
+        }
+    }
+    complete_observed(m, &mut node, diags).then_some(node)
+}
+
+fn element_bounds(node: &mut Node, m: &Model, t: usize, i: usize) -> Result<(), ()> {
+    let e = &m.elements[i];
+    let tok = node.toks[t].clone();
+    node.toks[t].element = Some(i);
+    for (p, a) in tok.params.iter().zip(&e.args) {
+        if let Some(c) = a {
+            node.params.fix(*p, *c, *c).map_err(drop)?;
+        }
+    }
+    node.stn.restrict(tok.start, e.start).map_err(drop)?;
+    node.stn.restrict(tok.end, e.end).map_err(drop)?;
+    node.stn.constrain(tok.start, tok.end, e.duration).map_err(drop)
+}
+
+/// Fills the gaps of every observed timeline with the only shortest completion.
+fn complete_observed(m: &Model, node: &mut Node, diags: &mut Vec<Diagnostic>) -> bool {
+    for sv in 0..m.domain.state_vars.len() {
+        if !m.domain.state_vars[sv].external || node.seqs[sv].is_empty() {
+            continue;
+        }
+        let mut filled = Vec::new();
+        while let Some(flaw) = gap_of(node, sv) {
+            let choices = node.choices(m, flaw);
+            let mut viable: Vec<(Choice, Node)> =
+                choices.iter().filter_map(|c| node.apply(m, c).map(|n| (c.clone(), n))).collect();
+            let shortest = viable.iter().map(|(c, _)| c.added_tokens()).min();
+            viable.retain(|(c, _)| Some(c.added_tokens()) == shortest);
+            let s = &m.domain.state_vars[sv];
+            let what = match flaw {
+                Flaw::Head(_) => "before its first fact".to_string(),
+                Flaw::Tail(_) => "after its last fact".to_string(),
+                _ => "between two facts".to_string(),
+            };
+            match viable.len() {
+                1 => {
+                    let (c, n) = viable.into_iter().next().expect("one");
+                    *node = n;
+                    if c.added_tokens() > 0 {
+                        filled.push(format!("{what}: {}", path_names(m, sv, &c)));
+                    }
+                }
+                0 => {
+                    diags.push(Diagnostic::error(
+                        "E0906",
+                        format!("observed timeline {} cannot be completed {what}", s.qualified_name()),
+                    ).help("give the timeline's values there as facts of the problem"));
+                    return false;
+                }
+                k => {
+                    diags.push(Diagnostic::error(
+                        "E0907",
+                        format!("observed timeline {} has {k} completions {what}", s.qualified_name()),
+                    ).help("give the timeline's values there as facts of the problem"));
+                    return false;
+                }
+            }
+        }
+        if !filled.is_empty() {
+            let s = &m.domain.state_vars[sv];
+            diags.push(Diagnostic {
+                code: "W0902".into(),
+                severity: Severity::Note,
+                message: format!(
+                    "observed timeline {}: {} gap(s) completed with the values its MEETS lists force",
+                    s.qualified_name(),
+                    filled.len()
+                ),
+                labels: vec![],
+                help: None,
+                notes: filled,
+            });
+        }
+    }
+    true
+}
+
+fn gap_of(node: &Node, sv: usize) -> Option<Flaw> {
+    let seq = &node.seqs[sv];
+    if !node.head_done[sv] {
+        return Some(Flaw::Head(sv));
+    }
+    if let Some(i) = (0..seq.len().saturating_sub(1)).find(|&i| !node.toks[seq[i]].meets_next) {
+        return Some(Flaw::Gap(sv, i));
+    }
+    (!node.tail_done[sv]).then_some(Flaw::Tail(sv))
+}
+
+fn path_names(m: &Model, sv: usize, c: &Choice) -> String {
+    let path = match c {
+        Choice::HeadPath(_, p) | Choice::Connect(_, _, p) | Choice::TailPath(_, p) => p.clone(),
+        _ => vec![],
+    };
+    let s = &m.domain.state_vars[sv];
+    path.iter().map(|v| s.values[*v].name.clone()).collect::<Vec<_>>().join(", ")
+}
+
+/// The depth-first search with its limits and statistics.
+struct Search<'m, 'o, 'a> {
+    model: &'m Model,
+    opts: &'o mut Options<'a>,
+    stats: &'o mut Stats,
+    started: Instant,
+    /// The dead end met deepest: (depth, flaw text, goal).
+    deepest: Option<(usize, String, Option<usize>)>,
+    rng: u64,
+}
+
+struct Frame {
+    children: Vec<Node>,
+}
+
+impl Search<'_, '_, '_> {
+    fn run(&mut self, root: Node) -> Result<Planned, Vec<Diagnostic>> {
+        let mut stack: Vec<Frame> = Vec::new();
+        let mut current = Some(root);
+        let mut last_progress = Instant::now();
+        loop {
+            if let Some(d) = self.limit_reached() {
+                return Err(vec![d]);
+            }
+            if self.opts.progress.is_some() && last_progress.elapsed() > Duration::from_millis(250)
+            {
+                last_progress = Instant::now();
+                self.stats.seconds = self.started.elapsed().as_secs_f64();
+                let s = self.stats.clone();
+                if let Some(p) = self.opts.progress.as_mut() {
+                    p(&s);
+                }
+            }
+            let node = match current.take() {
+                Some(n) => n,
+                None => match stack.last_mut().and_then(|f| f.children.pop()) {
+                    Some(n) => n,
+                    None => {
+                        if stack.pop().is_none() {
+                            return Err(vec![self.no_plan()]);
+                        }
+                        continue;
+                    }
+                },
+            };
+            let Some(flaw) = node.next_flaw() else {
+                self.stats.plans += 1;
+                if let Some(p) = self.accept(&node)? {
+                    return Ok(p);
+                }
+                continue;
+            };
+            let mut children = self.children(&node, flaw);
+            match children.len() {
+                0 => self.dead_end(&node, flaw, stack.len()),
+                1 => current = children.pop(),
+                _ => {
+                    children.reverse();
+                    stack.push(Frame { children });
+                }
+            }
+            while stack.last().is_some_and(|f| f.children.is_empty()) {
+                stack.pop();
+            }
+        }
+    }
+
+    /// The consistent children of a flaw, best first.
+    fn children(&mut self, node: &Node, flaw: Flaw) -> Vec<Node> {
+        let m = self.model;
+        let mut scored: Vec<((usize, i64, u64), Node)> = Vec::new();
+        for c in node.choices(m, flaw) {
+            self.stats.nodes += 1;
+            let Some(n) = node.apply(m, &c) else {
+                self.stats.pruned += 1;
+                continue;
+            };
+            self.stats.propagations += n.stn.propagations - node.stn.propagations.min(n.stn.propagations);
+            let tie = if self.opts.seed.is_some() { self.next_random() } else { 0 };
+            scored.push(((c.added_tokens(), time_key(&n, &c), tie), n));
+        }
+        scored.sort_by_key(|(k, _)| *k);
+        scored.into_iter().map(|(_, n)| n).collect()
+    }
+
+    fn next_random(&mut self) -> u64 {
+        self.rng ^= self.rng << 13;
+        self.rng ^= self.rng >> 7;
+        self.rng ^= self.rng << 17;
+        self.rng
+    }
+
+    fn dead_end(&mut self, node: &Node, flaw: Flaw, depth: usize) {
+        self.stats.dead_ends += 1;
+        if self.deepest.as_ref().is_none_or(|(d, _, _)| depth >= *d) {
+            let (text, goal) = describe(self.model, node, flaw);
+            self.deepest = Some((depth, text, goal));
+        }
+    }
+
+    fn limit_reached(&self) -> Option<Diagnostic> {
+        let elapsed = self.started.elapsed();
+        let timeout = self.opts.timeout.is_some_and(|t| elapsed >= t);
+        let nodes = self.opts.max_nodes.is_some_and(|n| self.stats.nodes >= n);
+        if !(timeout || nodes) {
+            return None;
+        }
+        let what = if timeout {
+            format!("planning stopped: time limit of {:.1} s reached", elapsed.as_secs_f64())
+        } else {
+            format!("planning stopped: node limit of {} reached", self.stats.nodes)
+        };
+        Some(
+            Diagnostic::error("E0904", what)
+                .note(format!(
+                    "{} partial plans made, {} complete plans found, {} rejected as not dynamically controllable",
+                    self.stats.nodes, self.stats.plans, self.stats.rejected
+                ))
+                .help("raise --timeout, or use --accept-uncontrollable to take the first consistent plan"),
+        )
+    }
+
+    /// A complete plan: kept if it is controllable (or if any plan will do).
+    fn accept(&mut self, node: &Node) -> Result<Option<Planned>, Vec<Diagnostic>> {
+        let m = self.model;
+        let opts = crate::ta::lower::Options {
+            encoding: crate::ta::lower::Encoding::Paper,
+            uncontrollable: self.opts.uncontrollable.clone(),
+        };
+        let nature = |sv: usize, v: usize| !crate::ta::lower::value_controllable(&m.domain, sv, v, &opts);
+        let plan = output::write(m, node, &self.opts.name, &nature);
+        if self.opts.accept_uncontrollable {
+            return Ok(Some(Planned { plan, executable: Executable::NotChecked }));
+        }
+        let left = self.opts.timeout.map(|t| t.saturating_sub(self.started.elapsed()));
+        let t0 = Instant::now();
+        let verdict = controllability::check(&m.domain, &plan, &self.opts.uncontrollable, left);
+        self.stats.dc_checks += 1;
+        self.stats.dc_seconds += t0.elapsed().as_secs_f64();
+        match verdict {
+            Ok(Controllability::Controllable) => {
+                Ok(Some(Planned { plan, executable: Executable::Controllable }))
+            }
+            Ok(_) => {
+                self.stats.rejected += 1;
+                Ok(None)
+            }
+            Err(mut d) => {
+                d.insert(0, Diagnostic::error("E0909", "the controllability check of a plan failed"));
+                Err(d)
+            }
+        }
+    }
+
+    fn no_plan(&self) -> Diagnostic {
+        if self.stats.plans > 0 {
+            return Diagnostic::error(
+                "E0905",
+                format!(
+                    "no dynamically controllable plan found: all {} consistent plans were rejected",
+                    self.stats.plans
+                ),
+            )
+            .note("nature's durations can make every plan found miss a deadline or a window")
+            .help("--accept-uncontrollable takes the first consistent plan");
+        }
+        let (text, goal) = self
+            .deepest
+            .clone()
+            .map(|(_, t, g)| (t, g))
+            .unwrap_or_else(|| ("the search space is empty".into(), None));
+        let mut d = match goal {
+            Some(g) => {
+                let e = &self.model.elements[g];
+                Diagnostic::error("E0903", format!("no plan exists: goal `{}` cannot be met", e.id))
+                    .at(e.span, "this goal")
+            }
+            None => Diagnostic::error("E0903", "no plan exists"),
+        };
+        d = d.note(format!("deepest dead end: {text}"));
+        d
+    }
+}
+
+/// The time of the resolver's effect, earliest first.
+fn time_key(n: &Node, c: &Choice) -> i64 {
+    let start = |t: usize| n.stn.bounds(n.toks[t].start).lb;
+    match c {
+        Choice::Place(t, _) | Choice::Unify(t, _) => start(*t),
+        Choice::BindExisting(_, o) => start(*o),
+        _ => 0,
+    }
+}
+
+fn describe(m: &Model, node: &Node, flaw: Flaw) -> (String, Option<usize>) {
+    let name = |t: usize| {
+        let tok = &node.toks[t];
+        let s = &m.domain.state_vars[tok.sv];
+        format!("{}.{}", s.qualified_name(), s.values[tok.value].name)
+    };
+    let sv_name = |sv: usize| m.domain.state_vars[sv].qualified_name();
+    match flaw {
+        Flaw::Bind(t) | Flaw::Sync(t) => {
+            (format!("the synchronization of {} cannot be satisfied", name(t)), node.toks[t].goal)
+        }
+        Flaw::Schedule(t) => {
+            (format!("{} has no consistent place on its timeline", name(t)), node.toks[t].goal)
+        }
+        Flaw::Head(sv) => {
+            let t = node.seqs[sv][0];
+            (format!("the start of {} cannot be reached from time 0", sv_name(sv)), node.toks[t].goal)
+        }
+        Flaw::Gap(sv, i) => {
+            let (a, b) = (node.seqs[sv][i], node.seqs[sv][i + 1]);
+            (
+                format!("no path of transitions fits between {} and {}", name(a), name(b)),
+                node.toks[b].goal.or(node.toks[a].goal),
+            )
+        }
+        Flaw::Tail(sv) => {
+            let t = *node.seqs[sv].last().expect("non-empty");
+            (format!("{} cannot be extended to the horizon", sv_name(sv)), node.toks[t].goal)
+        }
+    }
+}
+

@@ -1,0 +1,128 @@
+//! A complete partial plan written as an [`ir::Plan`]: timelines in the domain's
+//! order with their tokens in time order, end bounds as propagated, durations as the
+//! domain gives them (nature's bounds are never squeezed), ground parameters, and
+//! every relation the planner relied on (transitions as `MEETS`, synchronizations
+//! as the relations of their bodies, the problem's relations).
+
+use super::model::Model;
+use super::search::Node;
+use crate::ir::{self, Interval, TokenPoint};
+use crate::source::Origin;
+
+/// The plan of a node without flaws. `nature` says which values' ends nature decides
+/// (they are written `<u>` on planned timelines).
+pub fn write(m: &Model, node: &Node, name: &str, nature: &dyn Fn(usize, usize) -> bool) -> ir::Plan {
+    let mut params = node.params.clone();
+    let _ = params.ground();
+    let mut index = vec![usize::MAX; node.toks.len()];
+    let mut next = 0;
+    let mut timelines = Vec::new();
+    let mut used_ids: std::collections::HashSet<String> =
+        m.elements.iter().map(|e| e.id.clone()).collect();
+    for (sv, seq) in node.seqs.iter().enumerate() {
+        if seq.is_empty() {
+            continue;
+        }
+        let s = &m.domain.state_vars[sv];
+        let mut tokens = Vec::new();
+        for &t in seq {
+            index[t] = next;
+            next += 1;
+            let tok = &node.toks[t];
+            let value = &s.values[tok.value];
+            let id = match tok.element {
+                Some(e) => m.elements[e].id.clone(),
+                None => fresh_id(t, &mut used_ids),
+            };
+            let ps = tok
+                .params
+                .iter()
+                .enumerate()
+                .map(|(i, p)| {
+                    let v = params.value(*p).unwrap_or(params.range(*p).0);
+                    m.show_param(sv, tok.value, i, v)
+                })
+                .collect();
+            let natures = nature(sv, tok.value);
+            let duration = match tok.element {
+                Some(e) if !natures => intersect(value.duration, m.elements[e].duration),
+                _ => value.duration,
+            };
+            tokens.push(ir::Token {
+                id,
+                value: value.name.clone(),
+                params: ps,
+                end: node.stn.bounds(tok.end),
+                duration,
+                controllable: (natures && !s.external).then_some(false),
+                unallocated: false,
+                origin: Origin::new(Default::default(), "planned token"),
+            });
+        }
+        timelines.push(ir::PlanTimeline {
+            name: s.qualified_name(),
+            external: s.external,
+            tokens,
+            origin: Origin::new(Default::default(), "planned timeline"),
+        });
+    }
+    for t in 0..node.toks.len() {
+        if index[t] == usize::MAX {
+            index[t] = index[node.rep(t)];
+        }
+    }
+    let relations = node
+        .relations
+        .iter()
+        .filter_map(|r| remap(r, &index))
+        .filter(|r| r.target != Some(r.reference))
+        .collect();
+    ir::Plan {
+        name: name.to_string(),
+        domain: m.domain.name.clone(),
+        horizon: m.horizon,
+        timelines,
+        relations,
+        origin: Origin::new(Default::default(), "plan made by tgac plan"),
+    }
+}
+
+fn fresh_id(t: usize, used: &mut std::collections::HashSet<String>) -> String {
+    let mut k = t;
+    loop {
+        let id = format!("t{k}");
+        if used.insert(id.clone()) {
+            return id;
+        }
+        k += 1000;
+    }
+}
+
+fn intersect(a: Interval, b: Interval) -> Interval {
+    let ub = match (a.ub, b.ub) {
+        (Some(x), Some(y)) => Some(x.min(y)),
+        (x, None) => x,
+        (None, y) => y,
+    };
+    Interval::new(a.lb.max(b.lb), ub)
+}
+
+fn remap(r: &ir::Relation, index: &[usize]) -> Option<ir::Relation> {
+    let map = |i: usize| index.get(i).copied().filter(|&x| x != usize::MAX);
+    let mut r = r.clone();
+    r.reference = map(r.reference)?;
+    r.target = match r.target {
+        Some(t) => Some(map(t)?),
+        None => None,
+    };
+    for c in &mut r.constraints {
+        for p in [&mut c.from, &mut c.to] {
+            *p = match *p {
+                TokenPoint::Start(i) => TokenPoint::Start(map(i)?),
+                TokenPoint::End(i) => TokenPoint::End(map(i)?),
+                TokenPoint::Zero => TokenPoint::Zero,
+            };
+        }
+    }
+    Some(r)
+}
