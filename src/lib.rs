@@ -17,5 +17,6 @@ pub mod planner;
 pub mod sema;
 pub mod solver;
 pub mod source;
+pub mod stnu;
 pub mod syntax;
 pub mod ta;

@@ -21,11 +21,15 @@ pub enum FileKind {
     Language,
     Platinum,
     Network,
+    /// The CSTNU Tool's GraphML STNU.
+    Stnu,
 }
 
 pub fn kind_of(text: &str) -> FileKind {
     if plan::is_platinum(text) {
         FileKind::Platinum
+    } else if crate::stnu::graphml::is_graphml(text) {
+        FileKind::Stnu
     } else if text.trim_start().starts_with('{') {
         FileKind::Network
     } else {
@@ -50,6 +54,8 @@ pub struct Loaded {
     pub plans: Vec<LoadedPlan>,
     /// Files given that hold networks (only `solve` reads them).
     pub networks: Vec<FileId>,
+    /// Files given that hold GraphML STNUs (only `solve` reads them).
+    pub stnus: Vec<FileId>,
 }
 
 /// Reads, parses and checks every file; reports all diagnostics into `session`.
@@ -63,6 +69,7 @@ pub fn load(paths: &[PathBuf], session: &mut Session) -> Loaded {
         match kind_of(text) {
             FileKind::Platinum => platinum.push(id),
             FileKind::Network => loaded.networks.push(id),
+            FileKind::Stnu => loaded.stnus.push(id),
             FileKind::Language => {
                 let (tree, diags) = syntax::parse(id, text);
                 session.report(diags);
@@ -72,7 +79,8 @@ pub fn load(paths: &[PathBuf], session: &mut Session) -> Loaded {
     }
     let unit_plans = check_language(&parsed, session, &mut loaded);
     loaded.domains = vec![None; loaded.hirs.len()];
-    for plan in unit_plans {
+    for mut plan in unit_plans {
+        session.report(plan::read_timelines(&mut plan));
         add_plan(plan, session, &mut loaded);
     }
     for id in platinum {
@@ -89,10 +97,7 @@ pub fn load(paths: &[PathBuf], session: &mut Session) -> Loaded {
 fn read_all(paths: &[PathBuf], session: &mut Session) -> Vec<FileId> {
     let mut ids = Vec::new();
     for path in paths {
-        match super::io::read_source(&mut session.sources, path) {
-            Ok(id) => ids.push(id),
-            Err(d) => session.report([d]),
-        }
+        ids.extend(super::io::read_source(session, path));
     }
     ids
 }

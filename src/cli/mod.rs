@@ -9,11 +9,13 @@ mod check;
 mod convert;
 mod dump;
 mod explain;
+mod export;
 mod fmt;
 pub mod io;
 mod load;
 mod plan;
 pub mod solve;
+mod solve_stnu;
 
 use crate::diagnostic::{self, Diagnostic};
 use crate::source::SourceMap;
@@ -55,6 +57,8 @@ pub enum Command {
     Build(build::Args),
     /// Solve the control query of a network (or a domain and a plan).
     Solve(solve::Args),
+    /// Write a plan's STNU in the CSTNU Tool's GraphML (`--to stnu`).
+    Export(export::Args),
     /// Plan a problem over its domain: write a flexible plan.
     Plan(plan::Args),
     /// Print what a stage makes of files: tokens, syntax tree, resolved model, ir.
@@ -130,6 +134,7 @@ pub fn main() -> ExitCode {
         Command::Dump(args) => dump::run(args, &mut session),
         Command::Fmt(args) => fmt::run(args, &mut session),
         Command::Build(args) => build::run(args, &mut session),
+        Command::Export(args) => export::run(args, &mut session),
         Command::Plan(args) => {
             if let Some(code) = plan::run(args, &mut session) {
                 session.flush();

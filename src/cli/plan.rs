@@ -161,13 +161,10 @@ pub fn plan_files(
 ) -> Option<(Outcome, ir::Domain)> {
     let mut parsed = Vec::new();
     for path in files {
-        match super::io::read_source(&mut session.sources, path) {
-            Ok(id) => {
-                let (tree, diags) = syntax::parse(id, &session.sources.get(id).text);
-                session.report(diags);
-                parsed.push((id, tree));
-            }
-            Err(d) => session.report([d]),
+        if let Some(id) = super::io::read_source(session, path) {
+            let (tree, diags) = syntax::parse(id, &session.sources.get(id).text);
+            session.report(diags);
+            parsed.push((id, tree));
         }
     }
     if session.has_errors() {

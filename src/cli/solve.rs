@@ -59,13 +59,18 @@ pub enum AlgorithmArg {
     OnTheFly,
     /// One exact evaluation per discrete state, successors first (acyclic graphs only)
     Backward,
+    /// The exact STNU path (Morris 2014 and a dispatcher); fails with the reason when
+    /// the plan is not an STNU
+    Stnu,
+    /// Zones even when the plan is an STNU (`auto` among the zone algorithms)
+    Zones,
 }
 
 impl AlgorithmArg {
     fn algorithm(self) -> solver::game::Algorithm {
         use solver::game::Algorithm;
         match self {
-            AlgorithmArg::Auto => Algorithm::Auto,
+            AlgorithmArg::Auto | AlgorithmArg::Zones | AlgorithmArg::Stnu => Algorithm::Auto,
             AlgorithmArg::OnTheFly => Algorithm::OnTheFly,
             AlgorithmArg::Backward => Algorithm::Backward,
         }
@@ -88,11 +93,22 @@ macro_rules! out {
 
 /// Runs the command; `Some(code)` overrides the session's exit code.
 pub fn run(args: Args, session: &mut Session) -> Option<ExitCode> {
-    let net = if args.files.len() == 2 && super::plan::is_problem(&args.files[1]) {
-        network_of_problem(&args, session)?
+    if !(1..=2).contains(&args.files.len()) {
+        session.report([unsupported()]);
+        return None;
+    }
+    let loaded = if args.files.len() == 2 && super::plan::is_problem(&args.files[1]) {
+        loaded_of_problem(&args, session)?
     } else {
-        load_network(&args.files, &args.lowering.options(), session)?
+        super::load::load(&args.files, session)
     };
+    if session.has_errors() {
+        return None;
+    }
+    if let Some(done) = super::solve_stnu::run(&args, &loaded, session) {
+        return done;
+    }
+    let net = network_of(&loaded, args.files.len(), &args.lowering.options(), session)?;
     let query = match pick_query(&net, args.query) {
         Ok(q) => q.clone(),
         Err(d) => {
@@ -224,8 +240,22 @@ pub fn load_network(
     if session.has_errors() {
         return None;
     }
-    match (loaded.networks.as_slice(), files.len()) {
-        ([], _) => super::build::lower_loaded(session, &loaded, lowering).map(|(net, _)| net),
+    network_of(&loaded, files.len(), lowering, session)
+}
+
+/// The network of loaded inputs (see [`load_network`]).
+fn network_of(
+    loaded: &super::load::Loaded,
+    files: usize,
+    lowering: &crate::ta::lower::Options,
+    session: &mut Session,
+) -> Option<Network> {
+    if !loaded.stnus.is_empty() {
+        session.report([unsupported()]);
+        return None;
+    }
+    match (loaded.networks.as_slice(), files) {
+        ([], _) => super::build::lower_loaded(session, loaded, lowering).map(|(net, _)| net),
         ([net], 1) => crate::export::json::read_json(&session.sources.get(*net).text)
             .map_err(|d| session.report([d]))
             .ok(),
@@ -237,20 +267,22 @@ pub fn load_network(
 }
 
 /// `tgac solve DOMAIN PROBLEM.pdl`: plans first (a controllable plan when one is
-/// found within the limits), then lowers the plan.
-fn network_of_problem(args: &Args, session: &mut Session) -> Option<Network> {
+/// found within the limits); the plan is then solved as a loaded one.
+fn loaded_of_problem(args: &Args, session: &mut Session) -> Option<super::load::Loaded> {
     let opts = args.lowering.options();
     let (domain, plan) =
         super::plan::plan_for_solve(&args.files, &opts.uncontrollable, args.timeout, session)?;
-    let (net, diags) = crate::ta::lower::lower(Some(&domain), &plan, &opts);
-    session.report(diags);
-    if session.has_errors() { None } else { net }
+    Some(super::load::Loaded {
+        domains: vec![Some(domain)],
+        plans: vec![super::load::LoadedPlan { plan, domain: Some(0) }],
+        ..Default::default()
+    })
 }
 
-fn unsupported() -> Diagnostic {
+pub(super) fn unsupported() -> Diagnostic {
     Diagnostic::error(
         "E0609",
-        "`tgac solve` takes a network `NET.json`, a domain and a plan, or a plan alone (plan2tiga)",
+        "`tgac solve` takes a network `NET.json`, an STNU `NET.stnu` (GraphML), a domain and a plan, or a plan alone (plan2tiga)",
     )
 }
 

@@ -1,7 +1,9 @@
 //! The one place where the planner asks whether a plan can be executed whatever
-//! nature does: tgac's fastest exact check of dynamic controllability. Today that is
-//! the zone solver on the paper's encoding (`ta::lower`, then the solver's backward
-//! algorithm on the acyclic game of a lowered plan).
+//! nature does: tgac's fastest exact check of dynamic controllability. That is the
+//! STNU path (`stnu::recognise`, then Morris's 2014 algorithm, polynomial) when the
+//! plan is an STNU — the planner's plans are, on domains whose nature's values have
+//! finite durations — and otherwise the zone solver on the paper's encoding
+//! (`ta::lower`, then the solver's backward algorithm on the acyclic game).
 
 use crate::diagnostic::Diagnostic;
 use crate::ir::{Domain, Plan};
@@ -27,6 +29,14 @@ pub fn check(
     timeout: Option<Duration>,
 ) -> Result<Controllability, Vec<Diagnostic>> {
     let opts = lower::Options { encoding: Encoding::Paper, uncontrollable: uncontrollable.to_vec() };
+    if let Ok(rec) = crate::stnu::recognise(domain, plan, &opts)
+        && rec.network.validate().is_ok()
+    {
+        return Ok(match crate::stnu::check(&rec.network) {
+            crate::stnu::Check::Controllable(_) => Controllability::Controllable,
+            crate::stnu::Check::NotControllable(_) => Controllability::NotControllable,
+        });
+    }
     let (net, diags) = lower::lower(Some(domain), plan, &opts);
     let Some(net) = net else { return Err(diags) };
     let Some(query) = net.queries.first().cloned() else { return Err(diags) };

@@ -56,6 +56,7 @@ pub fn write(m: &Model, node: &Node, name: &str, nature: &dyn Fn(usize, usize) -
                 duration,
                 controllable: (natures && !s.external).then_some(false),
                 unallocated: false,
+                joined: true,
                 origin: Origin::new(Default::default(), "planned token"),
             });
         }
