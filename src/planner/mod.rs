@@ -83,6 +83,14 @@ pub struct Outcome {
 /// Plans `model` (see the module documentation).
 pub fn plan(model: &Model, opts: &mut Options) -> Outcome {
     let started = Instant::now();
+    let mut with_nature;
+    let model = if opts.accept_uncontrollable {
+        model
+    } else {
+        with_nature = model.clone();
+        with_nature.set_nature(&opts.uncontrollable);
+        &with_nature
+    };
     let mut diags = model.warnings.clone();
     let mut stats = Stats::default();
     diags.extend(prechecks(model));
@@ -249,9 +257,9 @@ fn element_bounds(node: &mut Node, m: &Model, t: usize, i: usize) -> Result<(), 
             node.params.fix(*p, *c, *c).map_err(drop)?;
         }
     }
-    node.stn.restrict(tok.start, e.start).map_err(drop)?;
-    node.stn.restrict(tok.end, e.end).map_err(drop)?;
-    node.stn.constrain(tok.start, tok.end, e.duration).map_err(drop)
+    node.restrict(tok.start, e.start).map_err(drop)?;
+    node.restrict(tok.end, e.end).map_err(drop)?;
+    node.constrain(tok.start, tok.end, e.duration).map_err(drop)
 }
 
 /// Fills the gaps of every observed timeline with the only shortest completion.

@@ -87,6 +87,9 @@ pub struct Model {
     pub elements: Vec<Element>,
     /// Relations between problem elements, by element index.
     pub relations: Vec<ir::Relation>,
+    /// `[sv][value]`: nature decides the value's end, when the plan must be dynamically
+    /// controllable (see [`Model::set_nature`]); `None`: consistency is enough.
+    pub nature: Option<Vec<Vec<bool>>>,
     /// Parameter constraints the planner does not understand (linear ones), reported once.
     pub warnings: Vec<Diagnostic>,
 }
@@ -109,6 +112,7 @@ impl Model {
             syncs: vec![Vec::new(); n],
             elements: Vec::new(),
             relations: Vec::new(),
+            nature: None,
             warnings: Vec::new(),
         };
         for (sv, s) in domain.state_vars.iter().enumerate() {
@@ -255,6 +259,28 @@ impl Model {
                 origin: crate::source::Origin::new(r.span, "relation of the problem"),
             });
         }
+    }
+
+    /// Nature decides the ends of the domain's `<u>` values and of those named in
+    /// `uncontrollable` (as `--uncontrollable` takes them) on planned timelines.
+    pub fn set_nature(&mut self, uncontrollable: &[String]) {
+        let opts = crate::ta::lower::Options {
+            encoding: crate::ta::lower::Encoding::Paper,
+            uncontrollable: uncontrollable.to_vec(),
+        };
+        let d = &self.domain;
+        self.nature = Some(
+            (0..d.state_vars.len())
+                .map(|sv| {
+                    (0..d.state_vars[sv].values.len())
+                        .map(|v| {
+                            !d.state_vars[sv].external
+                                && !crate::ta::lower::value_controllable(d, sv, v, &opts)
+                        })
+                        .collect()
+                })
+                .collect(),
+        );
     }
 
     /// The value as written in a plan (enumeration symbols by name).

@@ -55,6 +55,10 @@ pub struct Node {
     /// The last token of the timeline ends at the horizon.
     pub tail_done: Vec<bool>,
     pub stn: Stn,
+    /// With nature's durations at their maximum, then at their minimum (present when
+    /// the plan must be dynamically controllable): both must stay consistent, since a
+    /// controllable plan has a consistent execution for every choice of nature.
+    pub extremes: Vec<Stn>,
     pub params: Params,
     /// Relations the plan relies on, token indices into `toks`.
     pub relations: Vec<Relation>,
@@ -111,7 +115,9 @@ impl Node {
         let mut stn = Stn::new(m.horizon);
         let zero = stn.add_point();
         stn.restrict(zero, Interval::exactly(0)).expect("a fresh point");
+        let extremes = if m.nature.is_some() { vec![stn.clone(), stn.clone()] } else { vec![] };
         Node {
+            extremes,
             toks: Vec::new(),
             seqs: vec![Vec::new(); n],
             head_done: vec![false; n],
@@ -124,6 +130,31 @@ impl Node {
         }
     }
 
+    fn add_point(&mut self) -> Point {
+        for x in &mut self.extremes {
+            x.add_point();
+        }
+        self.stn.add_point()
+    }
+
+    /// `p ∈ window`, in every network.
+    pub fn restrict(&mut self, p: Point, window: Interval) -> Result<(), super::stn::Inconsistent> {
+        self.stn.restrict(p, window)?;
+        for x in &mut self.extremes {
+            x.restrict(p, window)?;
+        }
+        Ok(())
+    }
+
+    /// `bounds.lb ≤ b − a ≤ bounds.ub`, in every network.
+    pub fn constrain(&mut self, a: Point, b: Point, bounds: Interval) -> Result<(), super::stn::Inconsistent> {
+        self.stn.constrain(a, b, bounds)?;
+        for x in &mut self.extremes {
+            x.constrain(a, b, bounds)?;
+        }
+        Ok(())
+    }
+
     pub fn rep(&self, mut t: usize) -> usize {
         while let Some(a) = self.toks[t].alias {
             t = a;
@@ -133,9 +164,18 @@ impl Node {
 
     /// A new token (not placed) with its duration and parameter ranges.
     pub fn new_token(&mut self, m: &Model, sv: SvId, value: ValueId, goal: Option<usize>) -> Result<usize, Fail> {
-        let (start, end) = (self.stn.add_point(), self.stn.add_point());
+        let (start, end) = (self.add_point(), self.add_point());
         let duration = m.domain.state_vars[sv].values[value].duration;
         self.stn.constrain(start, end, duration).map_err(drop)?;
+        let nature = m.nature.as_ref().is_some_and(|n| n[sv][value]);
+        for (k, x) in self.extremes.iter_mut().enumerate() {
+            let d = match (nature, duration.ub) {
+                (true, Some(u)) if k == 0 => Interval::exactly(u),
+                (true, _) if k == 1 => Interval::exactly(duration.lb),
+                _ => duration,
+            };
+            x.constrain(start, end, d).map_err(drop)?;
+        }
         let params = m.params[sv][value].iter().map(|r| self.params.var(r.lo, r.hi)).collect();
         self.toks.push(Tok {
             sv,
@@ -165,7 +205,7 @@ impl Node {
     pub fn relate(&mut self, r: &Relation, map: &[usize]) -> Result<(), Fail> {
         for c in &r.constraints {
             let (a, b) = (self.point(c.from, map), self.point(c.to, map));
-            self.stn.constrain(a, b, c.bounds).map_err(drop)?;
+            self.constrain(a, b, c.bounds).map_err(drop)?;
         }
         let mut r = r.clone();
         r.reference = map[r.reference];
@@ -245,7 +285,7 @@ impl Node {
         let scope = tr.scope.clone();
         self.apply_scope(&scope, &[Some(a), Some(b)])?;
         let (ea, sb) = (self.toks[a].end, self.toks[b].start);
-        self.stn.constrain(ea, sb, Interval::exactly(0)).map_err(drop)?;
+        self.constrain(ea, sb, Interval::exactly(0)).map_err(drop)?;
         self.toks[a].meets_next = true;
         self.relations.push(Relation {
             name: "MEETS".into(),
@@ -275,12 +315,12 @@ impl Node {
         if let Some(p) = prev {
             let gap = m.gap_lower_bound(sv, self.toks[p].value, self.toks[t].value).ok_or(())?;
             let (e, s) = (self.toks[p].end, self.toks[t].start);
-            self.stn.constrain(e, s, Interval::new(gap, None)).map_err(drop)?;
+            self.constrain(e, s, Interval::new(gap, None)).map_err(drop)?;
         }
         if let Some(n) = next {
             let gap = m.gap_lower_bound(sv, self.toks[t].value, self.toks[n].value).ok_or(())?;
             let (e, s) = (self.toks[t].end, self.toks[n].start);
-            self.stn.constrain(e, s, Interval::new(gap, None)).map_err(drop)?;
+            self.constrain(e, s, Interval::new(gap, None)).map_err(drop)?;
         }
         self.seqs[sv].insert(pos, t);
         self.toks[t].placed = true;
@@ -468,7 +508,7 @@ impl Node {
                 let first = self.seqs[*sv][0];
                 self.head_done[*sv] = true;
                 let s = self.toks[first].start;
-                self.stn.restrict(s, Interval::exactly(0)).map_err(drop)
+                self.restrict(s, Interval::exactly(0)).map_err(drop)
             }
             Choice::HeadPath(sv, path) => {
                 let first = self.seqs[*sv][0];
@@ -476,7 +516,7 @@ impl Node {
                 let made = self.insert_path(m, *sv, 0, path, goal)?;
                 self.head_done[*sv] = true;
                 let s = self.toks[made[0]].start;
-                self.stn.restrict(s, Interval::exactly(0)).map_err(drop)?;
+                self.restrict(s, Interval::exactly(0)).map_err(drop)?;
                 self.chain(m, &made, Some(first))
             }
             Choice::Connect(sv, i, path) => {
@@ -491,7 +531,7 @@ impl Node {
                 let last = *self.seqs[*sv].last().ok_or(())?;
                 self.tail_done[*sv] = true;
                 let e = self.toks[last].end;
-                self.stn.restrict(e, Interval::exactly(m.horizon)).map_err(drop)
+                self.restrict(e, Interval::exactly(m.horizon)).map_err(drop)
             }
             Choice::TailPath(sv, path) => {
                 let last = *self.seqs[*sv].last().ok_or(())?;
@@ -503,7 +543,7 @@ impl Node {
                 self.chain(m, &all, None)?;
                 self.tail_done[*sv] = true;
                 let e = self.toks[*made.last().ok_or(())?].end;
-                self.stn.restrict(e, Interval::exactly(m.horizon)).map_err(drop)
+                self.restrict(e, Interval::exactly(m.horizon)).map_err(drop)
             }
         }
     }
@@ -544,7 +584,7 @@ impl Node {
             self.params.unify(x, y).map_err(drop)?;
         }
         for (x, y) in points {
-            self.stn.constrain(x, y, Interval::exactly(0)).map_err(drop)?;
+            self.constrain(x, y, Interval::exactly(0)).map_err(drop)?;
         }
         self.toks[t].alias = Some(o);
         Ok(())
