@@ -438,6 +438,7 @@ impl Search<'_, '_, '_> {
 
     fn dead_end(&mut self, node: &Node, flaw: Flaw, depth: usize) {
         self.stats.dead_ends += 1;
+        if std::env::var_os("TGAC_TRACE").is_some() { eprintln!("DEAD {depth} {:?} {}", flaw, describe(self.model, node, flaw).0); }
         if self.deepest.as_ref().is_none_or(|(d, _, _)| depth >= *d) {
             let (text, goal) = describe(self.model, node, flaw);
             self.deepest = Some((depth, text, goal));

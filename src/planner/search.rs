@@ -1,9 +1,10 @@
 //! Partial-plan refinement: a partial plan ([`Node`]) holds tokens, the order of the
 //! tokens on each timeline, a temporal network and a parameter store. Its flaws are
 //! taken in a fixed order — a synchronization being instantiated (bind its next
-//! token variable), a token whose synchronization is pending (choose a body), a token
-//! not yet on its timeline (scheduling: unify a goal with a token, or insert the token
-//! at a free place), then the gaps of the timelines (the head, between two tokens, the
+//! token variable), a token not yet on its timeline (scheduling: unify a goal with a
+//! token, or insert the token at a free place; done as soon as a token is made, so
+//! that the network knows its place before other choices), a token whose
+//! synchronization is pending (choose a body), then the gaps of the timelines (the head, between two tokens, the
 //! tail: a direct transition or a path of transitions). Every resolver is applied to a
 //! copy of the node; a copy whose network or store becomes inconsistent is pruned.
 //! The search is a depth-first backtracking over the resolvers, ordered by the
@@ -333,13 +334,13 @@ impl Node {
             return Some(Flaw::Bind(w.trigger));
         }
         let live = |t: &&Tok| t.alias.is_none();
+        if let Some((i, _)) = self.toks.iter().enumerate().find(|(_, t)| live(t) && !t.placed) {
+            return Some(Flaw::Schedule(i));
+        }
         if let Some((i, _)) =
             self.toks.iter().enumerate().find(|(_, t)| live(t) && t.placed && !t.synced)
         {
             return Some(Flaw::Sync(i));
-        }
-        if let Some((i, _)) = self.toks.iter().enumerate().find(|(_, t)| live(t) && !t.placed) {
-            return Some(Flaw::Schedule(i));
         }
         let mut best: Option<(i64, Flaw)> = None;
         let mut consider = |time: i64, f: Flaw| {
