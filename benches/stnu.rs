@@ -38,7 +38,13 @@ fn random(n: usize, seed: u64) -> Network {
             };
             let p = net.add_point(format!("C{c}_{k}"));
             let l = rng.random_range(1..=5i64);
-            net.links.push(Link { activation: act, contingent: p, lower: l, upper: l + rng.random_range(0..=10), origin: o("link") });
+            net.links.push(Link {
+                activation: act,
+                contingent: p,
+                lower: l,
+                upper: l + rng.random_range(0..=10),
+                origin: o("link"),
+            });
             contingent.push(p);
             all.extend([act, p]);
             prev = p;
@@ -110,11 +116,15 @@ fn grid() -> Vec<(String, Network)> {
         let n = &cell[5..6];
         let f = cell.rsplit('_').next().unwrap().trim_end_matches('f');
         std::env::var_os("TGAC_CORPUS").map(|c| {
-            PathBuf::from(c).join(format!("platinum/goac/dom/GOAC-Domain-PM3-controll{n}_{f}flex.ddl"))
+            PathBuf::from(c)
+                .join(format!("platinum/goac/dom/GOAC-Domain-PM3-controll{n}_{f}flex.ddl"))
         })
     };
     let opts = tgac::ta::lower::Options {
-        uncontrollable: "GoingTo,MovingTo,Camera.TakingPicture,Communicating".split(',').map(String::from).collect(),
+        uncontrollable: "GoingTo,MovingTo,Camera.TakingPicture,Communicating"
+            .split(',')
+            .map(String::from)
+            .collect(),
         ..Default::default()
     };
     let mut out = Vec::new();
@@ -148,7 +158,9 @@ fn bench(c: &mut Criterion) {
             d.edges.len(),
             d.waits.len()
         );
-        g.bench_with_input(BenchmarkId::from_parameter(n), &net, |b, net| b.iter(|| stnu::check(black_box(net))));
+        g.bench_with_input(BenchmarkId::from_parameter(n), &net, |b, net| {
+            b.iter(|| stnu::check(black_box(net)))
+        });
     }
     for (cell, net) in grid() {
         g.bench_function(format!("grid {cell}"), |b| b.iter(|| stnu::check(black_box(&net))));
@@ -161,7 +173,9 @@ fn bench(c: &mut Criterion) {
         let d = dispatchable(&net);
         let events = execute(&d);
         eprintln!("{name}: {events} events per execution");
-        g.bench_function(format!("execution of {name} ({events} events)"), |b| b.iter(|| execute(black_box(&d))));
+        g.bench_function(format!("execution of {name} ({events} events)"), |b| {
+            b.iter(|| execute(black_box(&d)))
+        });
         let idle = Dispatcher::new(&d);
         g.bench_function(format!("idle tick {name}"), |b| {
             b.iter_batched_ref(

@@ -53,12 +53,12 @@ fn random_domain(rng: &mut rand::rngs::StdRng) -> Domain {
                 &format!("T{i}"),
                 &format!("t{i}"),
                 false,
-                &[V("N1", n1, false, all), V("N2", n2, false, all), V("C1", iv(0, None), true, all), V(
-                    "C2",
-                    iv(0, None),
-                    true,
-                    all,
-                )],
+                &[
+                    V("N1", n1, false, all),
+                    V("N2", n2, false, all),
+                    V("C1", iv(0, None), true, all),
+                    V("C2", iv(0, None), true, all),
+                ],
             );
             s.type_name = format!("T{i}Type");
             s
@@ -106,8 +106,12 @@ fn random_plan(rng: &mut rand::rngs::StdRng, d: &Domain) -> Plan {
             timeline(&format!("T{i}.t{i}"), false, tokens)
         })
         .collect();
-    let inner: Vec<usize> =
-        p.tokens().enumerate().filter(|(_, (_, t))| !t.id.ends_with("_end")).map(|(g, _)| g).collect();
+    let inner: Vec<usize> = p
+        .tokens()
+        .enumerate()
+        .filter(|(_, (_, t))| !t.id.ends_with("_end"))
+        .map(|(g, _)| g)
+        .collect();
     for _ in 0..rng.random_range(1..=3usize) {
         let point = |rng: &mut rand::rngs::StdRng| {
             let t = inner[rng.random_range(0..inner.len())];
@@ -148,20 +152,27 @@ fn stnu_path_agrees_with_the_zone_solver_on_random_plans() {
         if tgac::diagnostic::has_errors(&tgac::plan::check(&p, &d)) {
             continue;
         }
-        let rec = stnu::recognise(&d, &p, &Options::default()).expect("a plan of this family is an STNU");
+        let rec =
+            stnu::recognise(&d, &p, &Options::default()).expect("a plan of this family is an STNU");
         let net = rec.network;
         let got = matches!(stnu::check(&net), Check::Controllable(_));
         let Some(zones) = zone_verdict(&d, &p) else { continue };
         assert_eq!(got, zones, "plan {i}: STNU path {got}, zones {zones}: {p:#?}\n{net:#?}");
         compared += 1;
-        if got { dc += 1 } else { not += 1 }
+        if got {
+            dc += 1
+        } else {
+            not += 1
+        }
         chained += net.links.iter().any(|l| net.links.iter().any(|m| m.contingent == l.activation))
             as usize;
     }
     println!("{compared} plans: {dc} controllable, {not} not, {chained} with chained links");
-    assert!(compared >= 200 && dc >= 30 && not >= 30 && chained >= 30, "{compared} {dc} {not} {chained}");
+    assert!(
+        compared >= 200 && dc >= 30 && not >= 30 && chained >= 30,
+        "{compared} {dc} {not} {chained}"
+    );
 }
-
 
 // ---------------------------------------------------------------- recognition
 
@@ -170,7 +181,10 @@ fn reasons(d: &Domain, p: &Plan) -> String {
         Ok(_) => String::new(),
         Err(diags) => {
             assert!(diags.iter().all(|x| x.code == "E0701"), "{diags:#?}");
-            diags.iter().flat_map(|x| x.labels.iter().map(|l| l.message.clone()).chain(x.notes.clone())).collect()
+            diags
+                .iter()
+                .flat_map(|x| x.labels.iter().map(|l| l.message.clone()).chain(x.notes.clone()))
+                .collect()
         }
     }
 }
@@ -212,7 +226,11 @@ fn observed_tokens_are_given() {
     for (g, (tl, t)) in p.tokens().enumerate() {
         if p.timelines[tl].external && t.end.ub == Some(t.end.lb) {
             let l = net.links.iter().find(|l| l.origin.what.contains(&t.id)).expect("a link");
-            assert_eq!((l.activation, l.lower, l.upper), (Network::ZERO, t.end.lb, t.end.lb), "{g}");
+            assert_eq!(
+                (l.activation, l.lower, l.upper),
+                (Network::ZERO, t.end.lb, t.end.lb),
+                "{g}"
+            );
         }
     }
 }
@@ -238,7 +256,8 @@ fn examples_give_their_verdict_on_both_paths() {
         let auto = json_of(&tgac(&["solve", &ddl, plan, "--format", "json"]));
         assert_eq!(auto["algorithm"], "stnu", "{plan}: auto picks the STNU path");
         assert_eq!(auto["verdict"].as_str().unwrap().replace('-', " "), want, "{plan}");
-        let zones = json_of(&tgac(&["solve", &ddl, plan, "--format", "json", "--algorithm", "zones"]));
+        let zones =
+            json_of(&tgac(&["solve", &ddl, plan, "--format", "json", "--algorithm", "zones"]));
         assert_ne!(zones["algorithm"], "stnu");
         assert_eq!(zones["verdict"], auto["verdict"], "{plan}: the two paths disagree");
     }
@@ -281,11 +300,20 @@ fn export_writes_graphml_that_solves_the_same() {
             ddl.clone()
         };
         let out = dir.join(format!("{}.stnu", plan.file_stem().unwrap().to_string_lossy()));
-        let o = tgac(&["export", &ddl, plan.to_str().unwrap(), "--to", "stnu", "-o", out.to_str().unwrap()]);
+        let o = tgac(&[
+            "export",
+            &ddl,
+            plan.to_str().unwrap(),
+            "--to",
+            "stnu",
+            "-o",
+            out.to_str().unwrap(),
+        ]);
         assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
         let text = std::fs::read_to_string(&out).unwrap();
         assert!(text.contains("<data key=\"NetworkType\">STNU</data>"));
-        let from_plan = json_of(&tgac(&["solve", &ddl, plan.to_str().unwrap(), "--format", "json"]));
+        let from_plan =
+            json_of(&tgac(&["solve", &ddl, plan.to_str().unwrap(), "--format", "json"]));
         let from_graphml = json_of(&tgac(&["solve", out.to_str().unwrap(), "--format", "json"]));
         assert_eq!(from_plan["verdict"], from_graphml["verdict"], "{}", plan.display());
         // Reading what was written gives the same network again.
@@ -305,12 +333,16 @@ fn evidence_and_refusals_on_the_command_line() {
     let dc = format!("{ROOT}/examples/stnu/dc.plan");
     let o = tgac(&["solve", &ddl, &dc, "--strategy", strat.to_str().unwrap()]);
     assert!(o.status.success());
-    let j: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&strat).unwrap()).unwrap();
+    let j: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&strat).unwrap()).unwrap();
     assert_eq!(j["kind"], "stnu-dispatcher");
     let not = format!("{ROOT}/examples/stnu/not_dc.plan");
     let o = tgac(&["solve", &ddl, &not, "--explain"]);
     let text = String::from_utf8_lossy(&o.stdout);
-    assert!(text.contains("semi-reducible negative cycle") && text.contains("end of c comes as late"), "{text}");
+    assert!(
+        text.contains("semi-reducible negative cycle") && text.contains("end of c comes as late"),
+        "{text}"
+    );
     // Forced on a plan that is no STNU: E0701, exit 1.
     let un = format!("{ROOT}/tests/stnu/unallocated.plan");
     let o = tgac(&["--error-format", "json", "solve", &ddl, &un, "--algorithm", "stnu"]);
@@ -352,13 +384,19 @@ fn grid_plans_are_decided_on_the_stnu_path() {
             Ok(x) => x,
             Err(diags) => {
                 // Until plans whose first token starts after 0 are read.
-                println!("{cell}: not read yet: {:?}", diags.iter().map(|d| &d.code).collect::<Vec<_>>());
+                println!(
+                    "{cell}: not read yet: {:?}",
+                    diags.iter().map(|d| &d.code).collect::<Vec<_>>()
+                );
                 continue;
             }
         };
         read += 1;
         let opts = Options {
-            uncontrollable: "GoingTo,MovingTo,Camera.TakingPicture,Communicating".split(',').map(String::from).collect(),
+            uncontrollable: "GoingTo,MovingTo,Camera.TakingPicture,Communicating"
+                .split(',')
+                .map(String::from)
+                .collect(),
             ..Options::default()
         };
         let net = stnu::recognise(&d, &p, &opts).expect("a grid plan is an STNU").network;

@@ -350,7 +350,8 @@ fn stnu_checker_on_the_design_pair_and_a_chain() {
     assert!(stnu_dc(&design_pair(2), &mut rng, 20));
     assert!(!stnu_dc(&design_pair(1), &mut rng, 20));
     // DESIGN.md §9: A->C1 [1,2], C1->C2 [1,2], C2 - A <= 3: C2 - A can reach 4.
-    let chain = Stnu { points: 3, links: vec![(0, 1, 1, 2), (1, 2, 1, 2)], reqs: vec![(0, 2, 0, 3)] };
+    let chain =
+        Stnu { points: 3, links: vec![(0, 1, 1, 2), (1, 2, 1, 2)], reqs: vec![(0, 2, 0, 3)] };
     assert!(!oracle_dc(&chain));
     assert!(!stnu_dc(&chain, &mut rng, 20));
     assert!(!solver_dc(&with_horizon(chain.clone())));

@@ -37,7 +37,10 @@ pub fn run(args: Args, session: &mut Session) {
         Ok((None, _)) => return,
         Err(d) => return session.report([d]),
     };
-    let opts = crate::ta::lower::Options { uncontrollable: args.uncontrollable.clone(), ..Default::default() };
+    let opts = crate::ta::lower::Options {
+        uncontrollable: args.uncontrollable.clone(),
+        ..Default::default()
+    };
     match crate::stnu::recognise(domain, &p.plan, &opts) {
         Ok(rec) => {
             let To::Stnu = args.to;

@@ -57,12 +57,12 @@ pub struct SearchArgs {
 }
 
 pub fn run(args: Args, session: &mut Session) -> Option<ExitCode> {
-    let name = args.output.as_ref().and_then(|p| p.file_stem()).map_or_else(
-        || "plan".to_string(),
-        |s| s.to_string_lossy().replace(['.', '-'], "_"),
-    );
-    let (outcome, _) =
-        plan_files(&args.files, &args.uncontrollable, &args.search, &name, session)?;
+    let name = args
+        .output
+        .as_ref()
+        .and_then(|p| p.file_stem())
+        .map_or_else(|| "plan".to_string(), |s| s.to_string_lossy().replace(['.', '-'], "_"));
+    let (outcome, _) = plan_files(&args.files, &args.uncontrollable, &args.search, &name, session)?;
     let code = exit_code(&outcome);
     if let Some(p) = &outcome.plan {
         let text = match args.to {

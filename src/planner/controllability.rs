@@ -28,7 +28,8 @@ pub fn check(
     uncontrollable: &[String],
     timeout: Option<Duration>,
 ) -> Result<Controllability, Vec<Diagnostic>> {
-    let opts = lower::Options { encoding: Encoding::Paper, uncontrollable: uncontrollable.to_vec() };
+    let opts =
+        lower::Options { encoding: Encoding::Paper, uncontrollable: uncontrollable.to_vec() };
     if let Ok(rec) = crate::stnu::recognise(domain, plan, &opts)
         && rec.network.validate().is_ok()
     {

@@ -16,8 +16,8 @@ pub mod stn;
 
 use crate::diagnostic::{Diagnostic, Severity};
 use crate::ir;
-use controllability::Controllability;
 pub use codes::CODES;
+use controllability::Controllability;
 pub use model::Model;
 use search::{Choice, Flaw, Node};
 use serde::Serialize;
@@ -290,17 +290,29 @@ fn complete_observed(m: &Model, node: &mut Node, diags: &mut Vec<Diagnostic>) ->
                     }
                 }
                 0 => {
-                    diags.push(Diagnostic::error(
-                        "E0906",
-                        format!("observed timeline {} cannot be completed {what}", s.qualified_name()),
-                    ).help("give the timeline's values there as facts of the problem"));
+                    diags.push(
+                        Diagnostic::error(
+                            "E0906",
+                            format!(
+                                "observed timeline {} cannot be completed {what}",
+                                s.qualified_name()
+                            ),
+                        )
+                        .help("give the timeline's values there as facts of the problem"),
+                    );
                     return false;
                 }
                 k => {
-                    diags.push(Diagnostic::error(
-                        "E0907",
-                        format!("observed timeline {} has {k} completions {what}", s.qualified_name()),
-                    ).help("give the timeline's values there as facts of the problem"));
+                    diags.push(
+                        Diagnostic::error(
+                            "E0907",
+                            format!(
+                                "observed timeline {} has {k} completions {what}",
+                                s.qualified_name()
+                            ),
+                        )
+                        .help("give the timeline's values there as facts of the problem"),
+                    );
                     return false;
                 }
             }
@@ -421,7 +433,8 @@ impl Search<'_, '_, '_> {
                 self.stats.pruned += 1;
                 continue;
             };
-            self.stats.propagations += n.stn.propagations - node.stn.propagations.min(n.stn.propagations);
+            self.stats.propagations +=
+                n.stn.propagations - node.stn.propagations.min(n.stn.propagations);
             let tie = if self.opts.seed.is_some() { self.next_random() } else { 0 };
             scored.push(((c.added_tokens(), time_key(&n, &c), tie), n));
         }
@@ -438,7 +451,6 @@ impl Search<'_, '_, '_> {
 
     fn dead_end(&mut self, node: &Node, flaw: Flaw, depth: usize) {
         self.stats.dead_ends += 1;
-        if std::env::var_os("TGAC_TRACE").is_some() { eprintln!("DEAD {depth} {:?} {}", flaw, describe(self.model, node, flaw).0); }
         if self.deepest.as_ref().is_none_or(|(d, _, _)| depth >= *d) {
             let (text, goal) = describe(self.model, node, flaw);
             self.deepest = Some((depth, text, goal));
@@ -474,7 +486,8 @@ impl Search<'_, '_, '_> {
             encoding: crate::ta::lower::Encoding::Paper,
             uncontrollable: self.opts.uncontrollable.clone(),
         };
-        let nature = |sv: usize, v: usize| !crate::ta::lower::value_controllable(&m.domain, sv, v, &opts);
+        let nature =
+            |sv: usize, v: usize| !crate::ta::lower::value_controllable(&m.domain, sv, v, &opts);
         let plan = output::write(m, node, &self.opts.name, &nature);
         if self.opts.accept_uncontrollable {
             return Ok(Some(Planned { plan, executable: Executable::NotChecked }));
@@ -493,7 +506,10 @@ impl Search<'_, '_, '_> {
                 Ok(None)
             }
             Err(mut d) => {
-                d.insert(0, Diagnostic::error("E0909", "the controllability check of a plan failed"));
+                d.insert(
+                    0,
+                    Diagnostic::error("E0909", "the controllability check of a plan failed"),
+                );
                 Err(d)
             }
         }
@@ -555,7 +571,10 @@ fn describe(m: &Model, node: &Node, flaw: Flaw) -> (String, Option<usize>) {
         }
         Flaw::Head(sv) => {
             let t = node.seqs[sv][0];
-            (format!("the start of {} cannot be reached from time 0", sv_name(sv)), node.toks[t].goal)
+            (
+                format!("the start of {} cannot be reached from time 0", sv_name(sv)),
+                node.toks[t].goal,
+            )
         }
         Flaw::Gap(sv, i) => {
             let (a, b) = (node.seqs[sv][i], node.seqs[sv][i + 1]);
@@ -570,4 +589,3 @@ fn describe(m: &Model, node: &Node, flaw: Flaw) -> (String, Option<usize>) {
         }
     }
 }
-

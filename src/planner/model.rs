@@ -325,7 +325,13 @@ impl Model {
 
     /// Paths of intermediate values from `from` to `to`, shortest first, at most `max`
     /// values long (the empty path when `to` follows `from` directly).
-    pub fn paths(&self, sv: SvId, from: ValueId, to: Option<ValueId>, max: usize) -> Vec<Vec<ValueId>> {
+    pub fn paths(
+        &self,
+        sv: SvId,
+        from: ValueId,
+        to: Option<ValueId>,
+        max: usize,
+    ) -> Vec<Vec<ValueId>> {
         let mut out = Vec::new();
         let mut frontier = vec![vec![]];
         for len in 0..=max {
@@ -344,9 +350,15 @@ impl Model {
                 }
             }
             if to.is_none() {
-                out.extend(next.iter().filter(|p| {
-                    p.last().is_some_and(|&v| self.domain.state_vars[sv].values[v].duration.ub.is_none())
-                }).cloned());
+                out.extend(
+                    next.iter()
+                        .filter(|p| {
+                            p.last().is_some_and(|&v| {
+                                self.domain.state_vars[sv].values[v].duration.ub.is_none()
+                            })
+                        })
+                        .cloned(),
+                );
             }
             frontier = next;
         }
@@ -441,7 +453,9 @@ impl ScopeBuilder {
             let v = match a {
                 ParValue::Var { var, binding, .. } => {
                     let v = self.var(&var.text);
-                    if let Some(c) = binding.as_ref().and_then(|l| range.and_then(|r| literal(l, r))) {
+                    if let Some(c) =
+                        binding.as_ref().and_then(|l| range.and_then(|r| literal(l, r)))
+                    {
                         self.push(PTerm::Var(v), CmpOp::Eq, PTerm::Const(c));
                     }
                     v

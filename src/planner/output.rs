@@ -11,7 +11,12 @@ use crate::source::Origin;
 
 /// The plan of a node without flaws. `nature` says which values' ends nature decides
 /// (they are written `<u>` on planned timelines).
-pub fn write(m: &Model, node: &Node, name: &str, nature: &dyn Fn(usize, usize) -> bool) -> ir::Plan {
+pub fn write(
+    m: &Model,
+    node: &Node,
+    name: &str,
+    nature: &dyn Fn(usize, usize) -> bool,
+) -> ir::Plan {
     let mut params = node.params.clone();
     let _ = params.ground();
     let mut index = vec![usize::MAX; node.toks.len()];

@@ -148,7 +148,12 @@ impl Node {
     }
 
     /// `bounds.lb ≤ b − a ≤ bounds.ub`, in every network.
-    pub fn constrain(&mut self, a: Point, b: Point, bounds: Interval) -> Result<(), super::stn::Inconsistent> {
+    pub fn constrain(
+        &mut self,
+        a: Point,
+        b: Point,
+        bounds: Interval,
+    ) -> Result<(), super::stn::Inconsistent> {
         self.stn.constrain(a, b, bounds)?;
         for x in &mut self.extremes {
             x.constrain(a, b, bounds)?;
@@ -164,7 +169,13 @@ impl Node {
     }
 
     /// A new token (not placed) with its duration and parameter ranges.
-    pub fn new_token(&mut self, m: &Model, sv: SvId, value: ValueId, goal: Option<usize>) -> Result<usize, Fail> {
+    pub fn new_token(
+        &mut self,
+        m: &Model,
+        sv: SvId,
+        value: ValueId,
+        goal: Option<usize>,
+    ) -> Result<usize, Fail> {
         let (start, end) = (self.add_point(), self.add_point());
         let duration = m.domain.state_vars[sv].values[value].duration;
         self.stn.constrain(start, end, duration).map_err(drop)?;
@@ -579,7 +590,8 @@ impl Node {
 
     fn unify(&mut self, t: usize, o: usize) -> Result<(), Fail> {
         let (a, b) = (&self.toks[t], &self.toks[o]);
-        let pairs: Vec<(Var, Var)> = a.params.iter().copied().zip(b.params.iter().copied()).collect();
+        let pairs: Vec<(Var, Var)> =
+            a.params.iter().copied().zip(b.params.iter().copied()).collect();
         let points = [(a.start, b.start), (a.end, b.end)];
         for (x, y) in pairs {
             self.params.unify(x, y).map_err(drop)?;
@@ -598,8 +610,12 @@ impl Node {
         tokens[0] = Some(t);
         let locals = self.apply_scope(&sb.scope, &tokens)?;
         self.toks[t].synced = true;
-        self.work =
-            Some(SyncWork { trigger: t, body: b, locals, bound: vec![None; sb.body.targets.len()] });
+        self.work = Some(SyncWork {
+            trigger: t,
+            body: b,
+            locals,
+            bound: vec![None; sb.body.targets.len()],
+        });
         self.finish_body(m)
     }
 

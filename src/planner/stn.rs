@@ -60,7 +60,12 @@ impl Stn {
     }
 
     /// `bounds.lb ≤ to − from ≤ bounds.ub`.
-    pub fn constrain(&mut self, from: Point, to: Point, bounds: Interval) -> Result<(), Inconsistent> {
+    pub fn constrain(
+        &mut self,
+        from: Point,
+        to: Point,
+        bounds: Interval,
+    ) -> Result<(), Inconsistent> {
         if let Some(u) = bounds.ub {
             self.edge(from, to, u);
         }

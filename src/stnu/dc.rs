@@ -141,7 +141,12 @@ impl Graph {
         let n = net.points.len();
         let mut edges = Vec::new();
         for (i, r) in net.requirements.iter().enumerate() {
-            edges.push(Edge { from: r.from, to: r.to, weight: r.weight, kind: Kind::Requirement(i) });
+            edges.push(Edge {
+                from: r.from,
+                to: r.to,
+                weight: r.weight,
+                kind: Kind::Requirement(i),
+            });
         }
         for (k, l) in net.links.iter().enumerate() {
             let Link { activation: a, contingent: c, lower, upper, .. } = *l;
@@ -389,7 +394,11 @@ impl Graph {
         waits.sort_unstable_by_key(|w| (w.point, w.link));
         Dispatchable {
             points: self.n,
-            links: net.links.iter().map(|l| (l.activation, l.contingent, l.lower, l.upper)).collect(),
+            links: net
+                .links
+                .iter()
+                .map(|l| (l.activation, l.contingent, l.lower, l.upper))
+                .collect(),
             edges,
             waits,
         }

@@ -68,7 +68,10 @@ pub struct Dispatcher {
 const NO_LINK: usize = usize::MAX;
 const FAR: i64 = i64::MAX / 4;
 
-fn csr(n: usize, pairs: impl Iterator<Item = (Point, (Point, i64))>) -> (Vec<usize>, Vec<(Point, i64)>) {
+fn csr(
+    n: usize,
+    pairs: impl Iterator<Item = (Point, (Point, i64))>,
+) -> (Vec<usize>, Vec<(Point, i64)>) {
     let mut pairs: Vec<_> = pairs.collect();
     pairs.sort_unstable_by_key(|p| p.0);
     let mut start = vec![0; n + 1];

@@ -142,16 +142,13 @@ fn build(
         let (from, to) = (point(&e.from)?, point(&e.to)?);
         let value = e.data.get("Value").map(String::as_str).unwrap_or("");
         let ty = e.data.get("Type").map(String::as_str).unwrap_or("requirement");
-        let w: i64 = value.parse().map_err(|_| {
-            err(format!("edge `{}` has Value `{value}`, not an integer", e.id))
-        })?;
+        let w: i64 = value
+            .parse()
+            .map_err(|_| err(format!("edge `{}` has Value `{value}`, not an integer", e.id)))?;
         match ty.to_ascii_lowercase().as_str() {
-            "requirement" | "normal" | "derived" | "internal" => net.requirements.push(Requirement {
-                from,
-                to,
-                weight: w,
-                origin: named(format!("edge {}", e.id)),
-            }),
+            "requirement" | "normal" | "derived" | "internal" => net
+                .requirements
+                .push(Requirement { from, to, weight: w, origin: named(format!("edge {}", e.id)) }),
             "contingent" => {
                 contingent.insert((from, to), (w, e.at, e.id.clone()));
             }

@@ -98,7 +98,10 @@ impl Network {
                 return Err(format!("contingent link `{}` names a missing point", l.origin.what));
             }
             if l.contingent == Network::ZERO || l.activation == l.contingent {
-                return Err(format!("contingent link `{}` ends at its start or at Z", l.origin.what));
+                return Err(format!(
+                    "contingent link `{}` ends at its start or at Z",
+                    l.origin.what
+                ));
             }
             if std::mem::replace(&mut seen[l.contingent], true) {
                 return Err(format!(

@@ -110,8 +110,7 @@ impl Builder<'_> {
                     link_token.push(g);
                 }
                 (ConstraintKind::Contingent, _) => {}
-                (ConstraintKind::Requirement, _)
-                    if c.relation.is_none() && observed_end[c.to] => {}
+                (ConstraintKind::Requirement, _) if c.relation.is_none() && observed_end[c.to] => {}
                 (ConstraintKind::Requirement, _) => {
                     net.require(c.from, c.to, c.bounds.lb, c.bounds.ub, c.origin.clone())
                 }
@@ -151,8 +150,12 @@ impl Builder<'_> {
                 origin,
             });
         }
-        let prev = if k == 0 { Some(Interval::exactly(0)) } else { Some(self.plan.timelines[tl].tokens[k - 1].end) }
-            .filter(|_| k == 0 && start == Network::ZERO || k > 0 && start == self.stn.end(g - 1));
+        let prev = if k == 0 {
+            Some(Interval::exactly(0))
+        } else {
+            Some(self.plan.timelines[tl].tokens[k - 1].end)
+        }
+        .filter(|_| k == 0 && start == Network::ZERO || k > 0 && start == self.stn.end(g - 1));
         let implied = match (prev, tok.duration.ub, tok.end.ub) {
             (Some(p), Some(du), eu) => {
                 tok.end.lb <= p.lb + tok.duration.lb
@@ -350,4 +353,3 @@ impl Paths {
         up && self.dist(t)[f] <= -b.lb
     }
 }
-
