@@ -85,13 +85,29 @@ fn the_rover_plan_checks_and_reads_back_the_same_in_both_syntaxes() {
         assert_eq!(rc, 0, "{to}: {err}");
         assert!(!err.contains("error"), "{to}: {err}");
     }
-    let dump = |p: &PathBuf| {
-        let (rc, out, err) = tgac(&["dump", "--stage", "ir", &domain(), p.to_str().unwrap()]);
-        assert_eq!(rc, 0, "{err}");
-        out.matches("\"unallocated\"").count()
+    let back = tmp("rover_back.plan");
+    let (rc, _, err) = tgac(&[
+        "convert",
+        platinum.to_str().unwrap(),
+        "-o",
+        back.to_str().unwrap(),
+        "--to",
+        "tgac",
+        "--domain",
+        "Rover",
+    ]);
+    assert_eq!(rc, 0, "{err}");
+    // the tokens without their ids: value, parameters, end and duration bounds
+    let tokens = |p: &PathBuf| -> Vec<String> {
+        std::fs::read_to_string(p)
+            .unwrap()
+            .lines()
+            .filter_map(|l| l.trim().strip_prefix("TOKEN "))
+            .map(|l| l.split_once(' ').unwrap().1.to_string())
+            .collect()
     };
-    let (a, b) = (dump(&unit), dump(&platinum));
-    assert!(a > 0 && a == b, "{a} vs {b}");
+    let (a, b) = (tokens(&unit), tokens(&back));
+    assert!(!a.is_empty() && a == b, "{a:?} vs {b:?}");
     let (rc, out, err) = tgac(&["solve", &domain(), unit.to_str().unwrap()]);
     assert_eq!(rc, 0, "{err}");
     assert!(out.starts_with("controllable"), "{out}");

@@ -212,9 +212,9 @@ pub fn plan_files(
         name: name.to_string(),
         progress: if tty { Some(&mut hook) } else { None },
     };
-    let mut outcome = planner::plan(&model, &mut opts);
+    let outcome = planner::plan(&model, &mut opts);
     progress.clear();
-    session.report(std::mem::take(&mut outcome.diagnostics));
+    session.report(outcome.diagnostics.clone());
     Some((outcome, domain))
 }
 
