@@ -17,6 +17,7 @@
 //! | E04xx | ir (temporal network consistency) |
 //! | E05xx | lowering to timed game automata, network files |
 //! | E06xx | solver (limits, internal checks) |
+//! | E08xx / W08xx | uppaal (UPPAAL-TIGA XML and XTA models) |
 
 use crate::source::{SourceMap, Span};
 use serde::{Deserialize, Serialize};
@@ -158,17 +159,26 @@ pub const CODES: &[CodeInfo] = &[
         title: "expected exactly one plan",
         explanation: "`tgac build`, `tgac solve` and `tgac dump --stage ta` work on one plan: \
                       give one domain (.ddl) and one plan, either a tgac PLAN unit or PLATINUm plan \
-                      text, or a PLATINUm plan alone with `--encoding plan2tiga`.",
+                      text, or a plan alone (either encoding: the paper's reads the domain it \
+                      needs from the plan, `--encoding plan2tiga` needs none).",
     },
     CodeInfo {
         code: "E0006",
         title: "a plan without a usable domain",
-        explanation: "Building or solving a plan with the paper's encoding needs its domain, \
-                      grounded into state variables. A PLAN unit names its domain; a PLATINUm \
-                      plan, which names none, uses the only domain given. Give the domain's .ddl \
-                      file, and fix the errors reported on it. Only the plan2tiga encoding \
-                      (`--encoding plan2tiga`) lowers a PLATINUm plan given with no domain at all; \
-                      a domain that is given must still serve the plan.",
+        explanation: "A domain was given but it does not serve the plan: a PLAN unit names its \
+                      domain and that one was not given (or did not ground into state \
+                      variables), or several domains were given for a PLATINUm plan, which \
+                      names none and uses the only domain given. Give the right domain's .ddl \
+                      file and fix the errors reported on it, or give the plan alone: both \
+                      encodings lower a plan given with no domain at all (the paper's over the \
+                      domain the plan implies, see docs/encoding.md).",
+    },
+    CodeInfo {
+        code: "E0007",
+        title: "a file that holds nothing",
+        explanation: "A file given on the command line is empty or holds only white space and \
+                      comments, so it holds no domain, problem or plan. Most often the wrong \
+                      file was named, or it was truncated; give the file that holds the unit.",
     },
 ];
 
@@ -182,7 +192,10 @@ pub fn registry() -> impl Iterator<Item = &'static CodeInfo> {
         crate::ir::CODES,
         crate::ta::CODES,
         crate::solver::CODES,
+        crate::exec::CODES,
+        crate::picture::CODES,
         crate::stnu::CODES,
+        crate::uppaal::CODES,
         crate::planner::CODES,
     ]
     .into_iter()
@@ -215,14 +228,62 @@ pub fn render_json(diags: &[Diagnostic], sources: &SourceMap) -> String {
 }
 
 /// Renders diagnostics for a terminal through miette (no colours when `plain`).
+/// A diagnostic that miette cannot show (a label on a line longer than
+/// [`MAX_GRAPHICAL_LINE`] bytes, where it would print the whole line and, beyond
+/// 65,535 columns, panic) or that it fails to render is printed by [`render_plain`].
 pub fn render_terminal(diags: &[Diagnostic], sources: &SourceMap, plain: bool) -> String {
     use miette::{GraphicalReportHandler, GraphicalTheme};
     let theme = if plain { GraphicalTheme::unicode_nocolor() } else { GraphicalTheme::unicode() };
     let handler = GraphicalReportHandler::new_themed(theme).with_width(100);
     let mut out = String::new();
     for d in diags {
-        let report = MietteView::new(d, sources);
-        handler.render_report(&mut out, &report).expect("rendering to a string cannot fail");
+        if !fits_graphical(d, sources) {
+            out.push_str(&render_plain(std::slice::from_ref(d), sources));
+            continue;
+        }
+        let mut one = String::new();
+        match handler.render_report(&mut one, &MietteView::new(d, sources)) {
+            Ok(()) => out.push_str(&one),
+            Err(_) => out.push_str(&render_plain(std::slice::from_ref(d), sources)),
+        }
+    }
+    out
+}
+
+/// The longest source line (in bytes) that [`render_terminal`] shows with miette.
+pub const MAX_GRAPHICAL_LINE: usize = 4096;
+
+/// True when every label lies on lines short enough to be shown with miette.
+fn fits_graphical(d: &Diagnostic, sources: &SourceMap) -> bool {
+    d.labels.iter().all(|l| {
+        let file = sources.get(l.span.file);
+        file.line_len(l.span.start as usize) <= MAX_GRAPHICAL_LINE
+            && file.line_len(l.span.end as usize) <= MAX_GRAPHICAL_LINE
+    })
+}
+
+/// Renders diagnostics in a plain form that cannot fail: `error[CODE]: message`,
+/// then `  --> file:line:col: label` for each label, help and notes.
+pub fn render_plain(diags: &[Diagnostic], sources: &SourceMap) -> String {
+    let mut out = String::new();
+    for d in diags {
+        let severity = match d.severity {
+            Severity::Error => "error",
+            Severity::Warning => "warning",
+            Severity::Note => "note",
+        };
+        out.push_str(&format!("{severity}[{}]: {}\n", d.code, d.message));
+        for l in &d.labels {
+            let tail =
+                if l.message.is_empty() { String::new() } else { format!(": {}", l.message) };
+            out.push_str(&format!("  --> {}{tail}\n", sources.locate(l.span)));
+        }
+        if let Some(h) = &d.help {
+            out.push_str(&format!("  help: {h}\n"));
+        }
+        for n in &d.notes {
+            out.push_str(&format!("  note: {n}\n"));
+        }
     }
     out
 }

@@ -899,9 +899,10 @@ mod robustness {
 
 // ---------------------------------------------------------- a plan without its domain
 
-/// `tgac build PLAN` and `tgac solve PLAN` with the plan2tiga encoding lower a
-/// PLATINUm plan alone, as the plan2tiga translator does; the paper's encoding needs
-/// the domain (E0006).
+/// `tgac build PLAN` and `tgac solve PLAN` lower a PLATINUm plan alone: with the
+/// plan2tiga encoding as the plan2tiga translator does, and with the paper's (the
+/// default) over the domain the plan implies. A domain that is given must serve the
+/// plan (E0006: two domains for a PLATINUm plan, which names none).
 #[test]
 fn a_plan_alone_builds_and_solves_with_plan2tiga() {
     let dir = std::env::temp_dir().join(format!("tgac-alone-{}", std::process::id()));
@@ -915,12 +916,20 @@ fn a_plan_alone_builds_and_solves_with_plan2tiga() {
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(v["verdict"], "controllable", "{v}");
-    // The paper's encoding needs the domain (E0006); a domain alone is no plan (E0005).
-    let domain = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/rover/rover.ddl");
-    let domain = domain.display().to_string();
-    let refused: [(&[&str], &str); 3] = [
-        (&["build", &p, "-o", &d], "E0006"),
-        (&["solve", &p], "E0006"),
+    // The paper's encoding of the plan alone. By hand: comm (nature's, 20 to 40) must
+    // end in [70, 90] and start in the window `gv 2`, which opens when nature ends
+    // `gv 1` (30 to 50); the controller ends the unallocated interval at 50, after the
+    // window opened, and comm ends in [70, 90]: controllable.
+    let out = tgac(&["build", &p, "--emit", "xml", "-o", &d]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = tgac(&["solve", &p, "--format", "json"]);
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["verdict"], "controllable", "{v}");
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let domain = root.join("examples/rover/rover.ddl").display().to_string();
+    let other = root.join("examples/stnu/stnu.ddl").display().to_string();
+    let refused: [(&[&str], &str); 2] = [
+        (&["dump", "--stage", "ta", &domain, &other, &p], "E0006"),
         (&["solve", &domain], "E0005"),
     ];
     for (args, code) in refused {
@@ -930,4 +939,35 @@ fn a_plan_alone_builds_and_solves_with_plan2tiga() {
         assert!(stderr.contains(&format!("\"{code}\"")), "{args:?}: {stderr}");
     }
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+// ---------------------------------------------------------- files that are not UTF-8
+
+/// A plan whose comment is Latin-1 (`é` as the byte 0xE9, as in PLATINUm's domains) is
+/// read, with W0001 at the first such byte (line 1, column 10), and checks clean.
+#[test]
+fn latin1_files_are_read_with_a_warning() {
+    let dir = std::env::temp_dir().join(format!("tgac-latin1-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("latin1.plan");
+    let mut bytes = b"# la donn\xe9e s\xfbre\nhorizon = 10\n".to_vec();
+    bytes.extend_from_slice(b"plan { timelines { pm { token 1 { earth [10, 10] [10, 10] } } } }\n");
+    std::fs::write(&path, &bytes).unwrap();
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_tgac"))
+        .args(["--error-format", "json", "check"])
+        .arg(&path)
+        .output()
+        .unwrap();
+    let _ = std::fs::remove_dir_all(&dir);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(0), "{stderr}");
+    let lines: Vec<serde_json::Value> =
+        stderr.lines().map(|l| serde_json::from_str(l).expect("json")).collect();
+    assert_eq!(lines.len(), 1, "{stderr}");
+    assert_eq!(lines[0]["code"], "W0001", "{stderr}");
+    let message = lines[0]["message"].as_str().unwrap();
+    assert!(
+        message.contains("0xE9") && message.contains("1:10") && message.contains('é'),
+        "{message}"
+    );
 }

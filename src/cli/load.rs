@@ -60,12 +60,22 @@ pub struct Loaded {
 
 /// Reads, parses and checks every file; reports all diagnostics into `session`.
 pub fn load(paths: &[PathBuf], session: &mut Session) -> Loaded {
-    let mut loaded = Loaded::default();
     let files = read_all(paths, session);
+    load_sources(&files, session)
+}
+
+/// Parses and checks files already in `session.sources` (what [`load`] does after
+/// reading; the fuzzing entry points call it on generated text).
+pub fn load_sources(files: &[FileId], session: &mut Session) -> Loaded {
+    let mut loaded = Loaded::default();
     let mut platinum = Vec::new();
     let mut parsed = Vec::new();
-    for id in files {
+    for &id in files {
         let text = &session.sources.get(id).text;
+        if let Some(d) = empty_file(id, text) {
+            session.report([d]);
+            continue;
+        }
         match kind_of(text) {
             FileKind::Platinum => platinum.push(id),
             FileKind::Network => loaded.networks.push(id),
@@ -92,6 +102,19 @@ pub fn load(paths: &[PathBuf], session: &mut Session) -> Loaded {
         }
     }
     loaded
+}
+
+/// E0007 when `text` holds nothing but white space and comments (`//`, `/* */`).
+pub fn empty_file(id: FileId, text: &str) -> Option<Diagnostic> {
+    if !crate::plan::platinum_lexer::lex(text).is_empty() {
+        return None;
+    }
+    let what = if text.trim().is_empty() { "is empty" } else { "holds only comments" };
+    Some(
+        Diagnostic::error("E0007", format!("the file {what}: it holds no domain, problem or plan"))
+            .at(crate::source::Span::new(id, 0, 0), "nothing here")
+            .help("give a DDL domain, a PDL problem, a tgac PLAN unit, PLATINUm plan text or a JSON network"),
+    )
 }
 
 fn read_all(paths: &[PathBuf], session: &mut Session) -> Vec<FileId> {
@@ -160,7 +183,7 @@ fn ground_domain<'a>(
 }
 
 /// The one plan of a run, with its grounded domain, as `build`, `solve` and `dump`
-/// need it. Without `needs_domain` (the plan2tiga encoding) a plan given with no
+/// need it. Without `needs_domain` (both encodings lower a plan alone) a plan given with no
 /// domain at all has none; a domain that was given must serve the plan. Reports a
 /// usage-style diagnostic when there is no plan, several, or no usable domain.
 pub fn single_plan(
@@ -174,7 +197,7 @@ pub fn single_plan(
         )
         .help(
             "give one domain (.ddl) and one plan (tgac PLAN unit or PLATINUm plan text), or a \
-             PLATINUm plan alone with `--encoding plan2tiga`",
+             plan alone",
         ));
     };
     let domain = p.domain.and_then(|i| loaded.domains[i].as_ref());
@@ -185,7 +208,7 @@ pub fn single_plan(
             .at(p.plan.origin.span.unwrap_or_default(), "this plan")
             .help(
                 "give the domain's .ddl file too (a PLATINUm plan uses the only domain given), \
-                 or use `--encoding plan2tiga`, which needs none",
+                 or give the plan alone (its domain is then read from the plan)",
             ));
     }
     Ok((domain, p))

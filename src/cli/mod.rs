@@ -4,7 +4,7 @@
 //! Exit status: 0 success (no errors), 1 errors in the input (or a lost game is
 //! still 0: a verdict is a result), 2 usage errors, 3 internal errors.
 
-mod build;
+pub mod build;
 mod check;
 mod convert;
 mod dump;
@@ -12,10 +12,14 @@ mod explain;
 mod export;
 mod fmt;
 pub mod io;
-mod load;
+pub mod limits;
+pub mod load;
+mod picture;
 mod plan;
+pub mod simulate;
 pub mod solve;
 mod solve_stnu;
+mod uppaal;
 
 use crate::diagnostic::{self, Diagnostic};
 use crate::source::SourceMap;
@@ -57,6 +61,8 @@ pub enum Command {
     Build(build::Args),
     /// Solve the control query of a network (or a domain and a plan).
     Solve(solve::Args),
+    /// Run the controller of a plan against nature and report completion times.
+    Simulate(simulate::Args),
     /// Write a plan's STNU in the CSTNU Tool's GraphML (`--to stnu`).
     Export(export::Args),
     /// Plan a problem over its domain: write a flexible plan.
@@ -99,12 +105,13 @@ impl Session {
         if self.diagnostics.is_empty() {
             return;
         }
-        let text = match self.error_format {
+        let text = guarded(|| match self.error_format {
             ErrorFormat::Json => diagnostic::render_json(&self.diagnostics, &self.sources),
             ErrorFormat::Human => {
                 diagnostic::render_terminal(&self.diagnostics, &self.sources, !self.color)
             }
-        };
+        })
+        .unwrap_or_else(|| diagnostic::render_plain(&self.diagnostics, &self.sources));
         eprint!("{text}");
         self.diagnostics.clear();
     }
@@ -115,6 +122,17 @@ impl Session {
         self.flush();
         if failed { ExitCode::from(1) } else { ExitCode::SUCCESS }
     }
+}
+
+/// Runs `render`, the guard at the rendering boundary: `None` when it panicked
+/// (quietly: the panic message is not printed), so that the caller can fall back
+/// to [`diagnostic::render_plain`] instead of aborting with the diagnostics lost.
+pub fn guarded(render: impl FnOnce() -> String) -> Option<String> {
+    let hook = std::panic::take_hook();
+    std::panic::set_hook(Box::new(|_| {}));
+    let result = std::panic::catch_unwind(std::panic::AssertUnwindSafe(render));
+    std::panic::set_hook(hook);
+    result.ok()
 }
 
 pub fn main() -> ExitCode {
@@ -143,6 +161,12 @@ pub fn main() -> ExitCode {
         }
         Command::Solve(args) => {
             if let Some(code) = solve::run(args, &mut session) {
+                session.flush();
+                return code;
+            }
+        }
+        Command::Simulate(args) => {
+            if let Some(code) = simulate::run(args, &mut session) {
                 session.flush();
                 return code;
             }

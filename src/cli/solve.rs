@@ -13,16 +13,21 @@ use crate::ta::{Network, Query};
 use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::process::ExitCode;
-use std::time::Duration;
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
-    /// `NET.json`, `DOMAIN.ddl PLAN`, or `PLAN` alone with `--encoding plan2tiga`.
+    /// `NET.json`, `DOMAIN.ddl PLAN`, or `PLAN` alone.
     #[arg(required = true)]
     pub files: Vec<PathBuf>,
     /// Which query of the network to solve (1 = the first).
     #[arg(long, default_value_t = 1)]
     pub query: usize,
+    /// UPPAAL models: solve every query, in order.
+    #[arg(long)]
+    pub all_queries: bool,
+    /// UPPAAL XTA models: the query file (default: `MODEL.q` beside the model).
+    #[arg(long, value_name = "FILE")]
+    pub queries: Option<PathBuf>,
     /// Output of the verdict and statistics.
     #[arg(long, value_enum, default_value_t = Format::Human)]
     pub format: Format,
@@ -33,22 +38,19 @@ pub struct Args {
     /// Print the strategy or counter-play explained on the plan (origins of edges).
     #[arg(long)]
     pub explain: bool,
-    /// Stop after this many seconds without a verdict.
-    #[arg(long, value_name = "SECONDS")]
-    pub timeout: Option<f64>,
-    /// Stop after this many symbolic states without a verdict (the backward
-    /// algorithm has one per discrete state).
-    #[arg(long, value_name = "N")]
-    pub max_states: Option<usize>,
-    /// Stop when resident memory exceeds this many MiB (default: 90% of the
-    /// memory available at start).
-    #[arg(long, value_name = "MIB")]
-    pub max_memory: Option<u64>,
+    #[command(flatten)]
+    pub limits: super::limits::LimitArgs,
     /// Which game algorithm.
     #[arg(long, value_enum, default_value_t = AlgorithmArg::Auto)]
     pub algorithm: AlgorithmArg,
+    /// `control`: decide the query; `time`: also minimise the worst-case time to
+    /// its goal (reachability queries; UPPAAL-TIGA's `control_t*`), on zones.
+    #[arg(long, value_enum, default_value_t = ObjectiveArg::Control)]
+    pub objective: ObjectiveArg,
     #[command(flatten)]
     pub lowering: super::build::LowerArgs,
+    #[command(flatten)]
+    pub gantt: super::picture::GanttArgs,
 }
 
 #[derive(Copy, Clone, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -67,7 +69,7 @@ pub enum AlgorithmArg {
 }
 
 impl AlgorithmArg {
-    fn algorithm(self) -> solver::game::Algorithm {
+    pub fn algorithm(self) -> solver::game::Algorithm {
         use solver::game::Algorithm;
         match self {
             AlgorithmArg::Auto | AlgorithmArg::Zones | AlgorithmArg::Stnu => Algorithm::Auto,
@@ -75,6 +77,14 @@ impl AlgorithmArg {
             AlgorithmArg::Backward => Algorithm::Backward,
         }
     }
+}
+
+#[derive(Copy, Clone, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum ObjectiveArg {
+    /// Any winning strategy
+    Control,
+    /// A strategy that minimises the worst-case time to the goal
+    Time,
 }
 
 #[derive(Copy, Clone, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -93,6 +103,9 @@ macro_rules! out {
 
 /// Runs the command; `Some(code)` overrides the session's exit code.
 pub fn run(args: Args, session: &mut Session) -> Option<ExitCode> {
+    if super::uppaal::is_uppaal(&args.files) {
+        return run_uppaal(args, session);
+    }
     if !(1..=2).contains(&args.files.len()) {
         session.report([unsupported()]);
         return None;
@@ -105,7 +118,17 @@ pub fn run(args: Args, session: &mut Session) -> Option<ExitCode> {
     if session.has_errors() {
         return None;
     }
-    if let Some(done) = super::solve_stnu::run(&args, &loaded, session) {
+    let time = args.objective == ObjectiveArg::Time;
+    if loaded.plans.len() == 1 {
+        gantt(&args, &loaded, session);
+    } else if args.gantt.gantt.is_some() {
+        session.report([Diagnostic::warning(
+            "W1001",
+            "--gantt draws a plan; a network file has none",
+        )]);
+    }
+    // The time objective is solved on zones.
+    if !time && let Some(done) = super::solve_stnu::run(&args, &loaded, session) {
         return done;
     }
     let net = network_of(&loaded, args.files.len(), &args.lowering.options(), session)?;
@@ -120,17 +143,43 @@ pub fn run(args: Args, session: &mut Session) -> Option<ExitCode> {
     let mut progress = Progress::new();
     let mut hook = |s: &Stats| progress.show(s);
     let tty = std::io::stderr().is_terminal();
-    let mut opts = Options {
-        max_states: args.max_states,
-        timeout: args.timeout.map(Duration::from_secs_f64),
-        max_memory: Some(args.max_memory.map_or_else(default_memory, |m| m << 20)),
-        algorithm: args.algorithm.algorithm(),
-        progress: if tty && session.error_format == ErrorFormat::Human {
-            Some(&mut hook)
-        } else {
-            None
-        },
-    };
+    let mut opts: Options = args.limits.options(args.algorithm.algorithm());
+    if tty && session.error_format == ErrorFormat::Human {
+        opts.progress = Some(&mut hook);
+    }
+    if time {
+        let target = match loaded.plans.as_slice() {
+            [p] => crate::exec::makespan_target(&net, &p.plan).ok(),
+            _ => None,
+        };
+        let outcome = solver::optimal::time_optimal(&net, &query, target.as_ref(), &mut opts);
+        progress.clear();
+        return match outcome {
+            Ok(solver::optimal::TimeOutcome::Plain(d)) => report(&args, &d, None, session),
+            Ok(solver::optimal::TimeOutcome::Optimal {
+                bound,
+                evidence: ev,
+                stats,
+                solves,
+                ..
+            }) => {
+                let d = Decision::Decided {
+                    verdict: Verdict::Controllable,
+                    stats,
+                    evidence: evidence.then_some(ev),
+                };
+                report(&args, &d, Some((bound, solves)), session)
+            }
+            Err(d) => {
+                let internal = d.code == "E0606" || d.code == "E0632";
+                session.report([d]);
+                internal.then(|| {
+                    session.flush();
+                    ExitCode::from(3)
+                })
+            }
+        };
+    }
     let decision = solver::decide(&net, &query, &mut opts, evidence);
     progress.clear();
     let decision = match decision {
@@ -144,13 +193,52 @@ pub fn run(args: Args, session: &mut Session) -> Option<ExitCode> {
             });
         }
     };
-    report(&args, &decision, session)
+    report(&args, &decision, None, session)
 }
 
-fn report(args: &Args, decision: &Decision, session: &mut Session) -> Option<ExitCode> {
+/// `--gantt`: the plan's chart, nature's tokens as the lowering makes them.
+fn gantt(args: &Args, loaded: &super::load::Loaded, session: &mut Session) {
+    if args.gantt.gantt.is_none() {
+        return;
+    }
+    let Ok((domain, p)) = super::load::single_plan(loaded, false) else { return };
+    let (net, _) = crate::ta::lower::lower(domain, &p.plan, &args.lowering.options());
+    let edges = net.as_ref().and_then(|n| crate::exec::zone::token_edges(n, &p.plan).ok());
+    let nature = match (&net, edges) {
+        (Some(net), Some(edges)) => {
+            let n = p.plan.tokens().count();
+            crate::exec::zone::controllable_tokens(net, &edges, n).iter().map(|c| !c).collect()
+        }
+        _ => super::picture::nature_of(&p.plan, domain),
+    };
+    args.gantt.write(session, &p.plan, nature, Vec::new(), &args.files);
+}
+
+/// An UPPAAL model: verifytga's answers (see [`super::uppaal`]).
+fn run_uppaal(args: Args, session: &mut Session) -> Option<ExitCode> {
+    let mut progress = Progress::new();
+    let mut hook = |s: &Stats| progress.show(s);
+    let tty = std::io::stderr().is_terminal();
+    let mut opts: Options = args.limits.options(args.algorithm.algorithm());
+    if tty && session.error_format == ErrorFormat::Human {
+        opts.progress = Some(&mut hook);
+    }
+    let code = super::uppaal::run(args, session, &mut opts);
+    progress.clear();
+    code
+}
+
+/// Prints the decision; `optimum` is the time-optimal bound and the number of games solved.
+fn report(
+    args: &Args,
+    decision: &Decision,
+    optimum: Option<(i64, usize)>,
+    session: &mut Session,
+) -> Option<ExitCode> {
     let peak = solver::game::memory_kib("VmHWM:");
     match decision {
         Decision::Unknown { limit, stats } => {
+            session.report([solver::limit_diagnostic(limit, stats)]);
             match args.format {
                 Format::Human => {
                     out!("unknown: {limit}");
@@ -159,6 +247,7 @@ fn report(args: &Args, decision: &Decision, session: &mut Session) -> Option<Exi
                 Format::Json => out!(
                     "{}",
                     serde_json::json!({"verdict": "unknown", "reason": limit.to_string(),
+                        "code": limit.code(),
                         "query": args.query, "stats": stats, "peak_memory_kib": peak})
                 ),
             }
@@ -169,7 +258,8 @@ fn report(args: &Args, decision: &Decision, session: &mut Session) -> Option<Exi
                 let bytes = if path.extension().is_some_and(|e| e == "json") {
                     serde_json::to_string_pretty(&ev.json).unwrap_or_default() + "\n"
                 } else {
-                    ev.text.clone()
+                    let sat = *verdict == Verdict::Controllable;
+                    crate::uppaal::verdict_lines(args.query, args.query, sat) + &ev.text
                 };
                 if let Err(d) = super::io::write_atomic(path, bytes.as_bytes(), &args.files) {
                     session.report([d]);
@@ -178,6 +268,9 @@ fn report(args: &Args, decision: &Decision, session: &mut Session) -> Option<Exi
             match args.format {
                 Format::Human => {
                     out!("{}", verdict.text());
+                    if let Some((t, n)) = optimum {
+                        out!("  worst-case time to the goal: {t} (time-optimal; {n} games solved)");
+                    }
                     print_stats(stats, peak);
                     if let (true, Some(ev)) = (args.explain, evidence) {
                         let head = match verdict {
@@ -198,6 +291,10 @@ fn report(args: &Args, decision: &Decision, session: &mut Session) -> Option<Exi
                         "seconds": stats.seconds,
                         "peak_memory_kib": peak,
                     });
+                    if let Some((t, n)) = optimum {
+                        v["time_bound"] = t.into();
+                        v["games_solved"] = n.into();
+                    }
                     if let Some(ev) = evidence {
                         v["evidence"] = serde_json::json!({"player": ev.player, "rules": ev.rules});
                         if let Some(p) = &args.strategy {
@@ -225,8 +322,7 @@ fn print_stats(s: &Stats, peak_kib: Option<u64>) {
 }
 
 /// The network to solve: `NET.json` read as written by `tgac build --emit json`,
-/// `DOMAIN.ddl PLAN` checked and lowered, or `PLAN` alone lowered with the plan2tiga
-/// encoding. Problems are reported into the session.
+/// `DOMAIN.ddl PLAN` checked and lowered, or `PLAN` alone lowered without a domain. Problems are reported into the session.
 pub fn load_network(
     files: &[PathBuf],
     lowering: &crate::ta::lower::Options,
@@ -270,8 +366,12 @@ fn network_of(
 /// found within the limits); the plan is then solved as a loaded one.
 fn loaded_of_problem(args: &Args, session: &mut Session) -> Option<super::load::Loaded> {
     let opts = args.lowering.options();
-    let (domain, plan) =
-        super::plan::plan_for_solve(&args.files, &opts.uncontrollable, args.timeout, session)?;
+    let (domain, plan) = super::plan::plan_for_solve(
+        &args.files,
+        &opts.uncontrollable,
+        args.limits.timeout,
+        session,
+    )?;
     Some(super::load::Loaded {
         domains: vec![Some(domain)],
         plans: vec![super::load::LoadedPlan { plan, domain: Some(0) }],
@@ -282,7 +382,7 @@ fn loaded_of_problem(args: &Args, session: &mut Session) -> Option<super::load::
 pub(super) fn unsupported() -> Diagnostic {
     Diagnostic::error(
         "E0609",
-        "`tgac solve` takes a network `NET.json`, an STNU `NET.stnu` (GraphML), a domain and a plan, or a plan alone (plan2tiga)",
+        "`tgac solve` takes a network `NET.json`, an STNU `NET.stnu` (GraphML), a domain and a plan, or a plan alone",
     )
 }
 
@@ -296,13 +396,7 @@ fn pick_query(net: &Network, n: usize) -> Result<&Query, Diagnostic> {
     Ok(&net.queries[n - 1])
 }
 
-fn default_memory() -> u64 {
-    let avail = std::fs::read_to_string("/proc/meminfo").ok().and_then(|s| {
-        let line = s.lines().find(|l| l.starts_with("MemAvailable:"))?.to_string();
-        line.split_whitespace().nth(1)?.parse::<u64>().ok()
-    });
-    avail.map_or(u64::MAX, |kib| kib * 1024 / 10 * 9)
-}
+pub use super::limits::default_memory;
 
 /// A one-line progress display on stderr for solves longer than a second.
 struct Progress {

@@ -108,7 +108,9 @@ impl Choice {
 /// Longest path of transitions tried to fill a gap.
 pub const MAX_PATH: usize = 3;
 
-type Fail = ();
+/// A resolver made the partial plan inconsistent.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Fail;
 
 impl Node {
     pub fn new(m: &Model) -> Node {
@@ -178,7 +180,7 @@ impl Node {
     ) -> Result<usize, Fail> {
         let (start, end) = (self.add_point(), self.add_point());
         let duration = m.domain.state_vars[sv].values[value].duration;
-        self.stn.constrain(start, end, duration).map_err(drop)?;
+        self.stn.constrain(start, end, duration).map_err(|_| Fail)?;
         let nature = m.nature.as_ref().is_some_and(|n| n[sv][value]);
         for (k, x) in self.extremes.iter_mut().enumerate() {
             let d = match (nature, duration.ub) {
@@ -186,7 +188,7 @@ impl Node {
                 (true, _) if k == 1 => Interval::exactly(duration.lb),
                 _ => duration,
             };
-            x.constrain(start, end, d).map_err(drop)?;
+            x.constrain(start, end, d).map_err(|_| Fail)?;
         }
         let params = m.params[sv][value].iter().map(|r| self.params.var(r.lo, r.hi)).collect();
         self.toks.push(Tok {
@@ -217,7 +219,7 @@ impl Node {
     pub fn relate(&mut self, r: &Relation, map: &[usize]) -> Result<(), Fail> {
         for c in &r.constraints {
             let (a, b) = (self.point(c.from, map), self.point(c.to, map));
-            self.constrain(a, b, c.bounds).map_err(drop)?;
+            self.constrain(a, b, c.bounds).map_err(|_| Fail)?;
         }
         let mut r = r.clone();
         r.reference = map[r.reference];
@@ -254,7 +256,7 @@ impl Node {
         let t = self.rep(t);
         let params = self.toks[t].params.clone();
         for (l, p) in scope.args[k].iter().zip(params) {
-            self.params.unify(locals[*l], p).map_err(drop)?;
+            self.params.unify(locals[*l], p).map_err(|_| Fail)?;
         }
         Ok(())
     }
@@ -284,7 +286,7 @@ impl Node {
                 if ok { Ok(()) } else { Err(super::params::Conflict) }
             }
         };
-        r.map_err(drop)
+        r.map_err(|_| Fail)
     }
 
     /// `a` MEETS `b` by the transition `a.value → b.value`.
@@ -292,12 +294,12 @@ impl Node {
         let (ta, tb) = (&self.toks[a], &self.toks[b]);
         let sv = ta.sv;
         let Some(tr) = m.transitions[sv][ta.value].iter().find(|t| t.to == tb.value) else {
-            return Err(());
+            return Err(Fail);
         };
         let scope = tr.scope.clone();
         self.apply_scope(&scope, &[Some(a), Some(b)])?;
         let (ea, sb) = (self.toks[a].end, self.toks[b].start);
-        self.constrain(ea, sb, Interval::exactly(0)).map_err(drop)?;
+        self.constrain(ea, sb, Interval::exactly(0)).map_err(|_| Fail)?;
         self.toks[a].meets_next = true;
         self.relations.push(Relation {
             name: "MEETS".into(),
@@ -325,14 +327,14 @@ impl Node {
         let prev = pos.checked_sub(1).map(|p| seq[p]);
         let next = seq.get(pos).copied();
         if let Some(p) = prev {
-            let gap = m.gap_lower_bound(sv, self.toks[p].value, self.toks[t].value).ok_or(())?;
+            let gap = m.gap_lower_bound(sv, self.toks[p].value, self.toks[t].value).ok_or(Fail)?;
             let (e, s) = (self.toks[p].end, self.toks[t].start);
-            self.constrain(e, s, Interval::new(gap, None)).map_err(drop)?;
+            self.constrain(e, s, Interval::new(gap, None)).map_err(|_| Fail)?;
         }
         if let Some(n) = next {
-            let gap = m.gap_lower_bound(sv, self.toks[t].value, self.toks[n].value).ok_or(())?;
+            let gap = m.gap_lower_bound(sv, self.toks[t].value, self.toks[n].value).ok_or(Fail)?;
             let (e, s) = (self.toks[t].end, self.toks[n].start);
-            self.constrain(e, s, Interval::new(gap, None)).map_err(drop)?;
+            self.constrain(e, s, Interval::new(gap, None)).map_err(|_| Fail)?;
         }
         self.seqs[sv].insert(pos, t);
         self.toks[t].placed = true;
@@ -507,7 +509,7 @@ impl Node {
             Choice::Body(t, b) => self.start_body(m, *t, *b),
             Choice::BindExisting(k, o) => self.bind(m, *k, *o),
             Choice::BindNew(k) => {
-                let w = self.work.as_ref().ok_or(())?;
+                let w = self.work.as_ref().ok_or(Fail)?;
                 let trig = &self.toks[w.trigger];
                 let target = &m.syncs[trig.sv][trig.value][w.body].body.targets[*k];
                 let (sv, value, goal) = (target.sv, target.value, trig.goal);
@@ -520,7 +522,7 @@ impl Node {
                 let first = self.seqs[*sv][0];
                 self.head_done[*sv] = true;
                 let s = self.toks[first].start;
-                self.restrict(s, Interval::exactly(0)).map_err(drop)
+                self.restrict(s, Interval::exactly(0)).map_err(|_| Fail)
             }
             Choice::HeadPath(sv, path) => {
                 let first = self.seqs[*sv][0];
@@ -528,7 +530,7 @@ impl Node {
                 let made = self.insert_path(m, *sv, 0, path, goal)?;
                 self.head_done[*sv] = true;
                 let s = self.toks[made[0]].start;
-                self.restrict(s, Interval::exactly(0)).map_err(drop)?;
+                self.restrict(s, Interval::exactly(0)).map_err(|_| Fail)?;
                 self.chain(m, &made, Some(first))
             }
             Choice::Connect(sv, i, path) => {
@@ -540,13 +542,13 @@ impl Node {
                 self.chain(m, &all, Some(b))
             }
             Choice::TailHorizon(sv) => {
-                let last = *self.seqs[*sv].last().ok_or(())?;
+                let last = *self.seqs[*sv].last().ok_or(Fail)?;
                 self.tail_done[*sv] = true;
                 let e = self.toks[last].end;
-                self.restrict(e, Interval::exactly(m.horizon)).map_err(drop)
+                self.restrict(e, Interval::exactly(m.horizon)).map_err(|_| Fail)
             }
             Choice::TailPath(sv, path) => {
-                let last = *self.seqs[*sv].last().ok_or(())?;
+                let last = *self.seqs[*sv].last().ok_or(Fail)?;
                 let goal = self.toks[last].goal;
                 let at = self.seqs[*sv].len();
                 let made = self.insert_path(m, *sv, at, path, goal)?;
@@ -554,8 +556,8 @@ impl Node {
                 all.extend(made.iter().copied());
                 self.chain(m, &all, None)?;
                 self.tail_done[*sv] = true;
-                let e = self.toks[*made.last().ok_or(())?].end;
-                self.restrict(e, Interval::exactly(m.horizon)).map_err(drop)
+                let e = self.toks[*made.last().ok_or(Fail)?].end;
+                self.restrict(e, Interval::exactly(m.horizon)).map_err(|_| Fail)
             }
         }
     }
@@ -594,10 +596,10 @@ impl Node {
             a.params.iter().copied().zip(b.params.iter().copied()).collect();
         let points = [(a.start, b.start), (a.end, b.end)];
         for (x, y) in pairs {
-            self.params.unify(x, y).map_err(drop)?;
+            self.params.unify(x, y).map_err(|_| Fail)?;
         }
         for (x, y) in points {
-            self.constrain(x, y, Interval::exactly(0)).map_err(drop)?;
+            self.constrain(x, y, Interval::exactly(0)).map_err(|_| Fail)?;
         }
         self.toks[t].alias = Some(o);
         Ok(())
@@ -620,7 +622,7 @@ impl Node {
     }
 
     fn bind(&mut self, m: &Model, k: usize, o: usize) -> Result<(), Fail> {
-        let w = self.work.clone().ok_or(())?;
+        let w = self.work.clone().ok_or(Fail)?;
         let trig = &self.toks[w.trigger];
         let sb = &m.syncs[trig.sv][trig.value][w.body];
         self.bind_args(&sb.scope, &w.locals, k + 1, o)?;
@@ -649,7 +651,7 @@ impl Node {
         if w.bound.iter().any(Option::is_none) {
             return Ok(());
         }
-        let w = self.work.take().ok_or(())?;
+        let w = self.work.take().ok_or(Fail)?;
         let trig = &self.toks[w.trigger];
         let sb = &m.syncs[trig.sv][trig.value][w.body];
         let mut map = vec![w.trigger];

@@ -7,7 +7,9 @@
 //!   value, the domain's transitions as edges receiving `go_<sv>_<value>?`, the
 //!   value durations as guard and invariant on the timeline clock (one clock serves
 //!   both automata: both are reset by the same moves), nature's edges out of nature's
-//!   values;
+//!   values, and a `released` location for "no planned value" (after the last token,
+//!   and in unallocated intervals, entered on `release_<sv>` and left on the `go` of
+//!   the value after the interval);
 //! - one Observer with `OK` and `ERR` and only uncontrollable edges to `ERR`.
 //!
 //! Controllable tokens carry the plan's bounds as guards and invariants. Nature's
@@ -25,7 +27,9 @@ use crate::source::Origin;
 use crate::ta::*;
 use std::collections::BTreeMap;
 
+mod alone;
 mod observer;
+mod syncs;
 
 /// A condition that must hold when event `at` happens: `since` happened at least `gap` before.
 #[derive(Clone, Debug)]
@@ -74,6 +78,9 @@ struct Lowering<'a> {
     /// and the state variable is released.
     release: BTreeMap<usize, ChanId>,
     violation: Option<ChanId>,
+    /// Synchronizations that no choice of the plan's tokens meets: an unguarded
+    /// Observer edge to `ERR` each (see `syncs`).
+    broken: Vec<Origin>,
     lower_bounds: Vec<LowerBound>,
     deadlines: Vec<Deadline>,
     event_clock: BTreeMap<Event, ClockId>,
@@ -86,8 +93,27 @@ struct Lowering<'a> {
 
 /// Lowers `plan` over `domain` to the paper's network.
 pub fn lower(domain: &Domain, plan: &Plan, opts: &Options) -> (Option<Network>, Vec<Diagnostic>) {
-    let (res, mut diags) = resolve(domain, plan, opts);
+    let (res, diags) = resolve(domain, plan, opts);
     let Some(res) = res else { return (None, diags) };
+    lower_resolved(domain, plan, res, diags, opts)
+}
+
+/// Lowers a plan given alone: over the domain it implies (see [`alone`]).
+pub fn lower_alone(plan: &Plan, opts: &Options) -> (Option<Network>, Vec<Diagnostic>) {
+    let (domain, res, diags) = alone::domain_of_plan(plan, opts);
+    if crate::diagnostic::has_errors(&diags) {
+        return (None, diags);
+    }
+    lower_resolved(&domain, plan, res, diags, opts)
+}
+
+fn lower_resolved(
+    domain: &Domain,
+    plan: &Plan,
+    res: Resolution,
+    mut diags: Vec<Diagnostic>,
+    opts: &Options,
+) -> (Option<Network>, Vec<Diagnostic>) {
     if plan.timelines.iter().all(|t| t.tokens.is_empty()) {
         diags.push(at(
             Diagnostic::error("E0507", "the plan has no tokens"),
@@ -131,6 +157,7 @@ impl<'a> Lowering<'a> {
             go: BTreeMap::new(),
             release: BTreeMap::new(),
             violation: None,
+            broken: Vec::new(),
             lower_bounds: Vec::new(),
             deadlines: Vec::new(),
             event_clock: BTreeMap::new(),
@@ -145,7 +172,7 @@ impl<'a> Lowering<'a> {
     }
 
     /// The value of token `k` of `tl`, or for an unallocated token the code of the
-    /// StateVar's `unallocated` location (one past the values, see [`Lowering::released`]).
+    /// StateVar's `released` location (one past the values, see [`Lowering::released`]).
     fn value_of(&self, tl: usize, k: usize) -> usize {
         self.res.token_value[self.plan.token_index(tl, k)]
             .unwrap_or_else(|| self.sv(tl).values.len())
@@ -191,6 +218,7 @@ impl<'a> Lowering<'a> {
         self.drop_implied_bounds();
         self.declare_timelines();
         self.collect_requirements();
+        self.sync_requirements();
         self.allocate_clocks();
         for tl in 0..self.plan.timelines.len() {
             self.plan_edges(tl);
