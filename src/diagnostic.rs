@@ -196,6 +196,7 @@ pub fn registry() -> impl Iterator<Item = &'static CodeInfo> {
         crate::picture::CODES,
         crate::stnu::CODES,
         crate::uppaal::CODES,
+        crate::planner::CODES,
     ]
     .into_iter()
     .flatten()

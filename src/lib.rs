@@ -17,6 +17,7 @@ pub mod fuzzing;
 pub mod ir;
 pub mod picture;
 pub mod plan;
+pub mod planner;
 pub mod sema;
 pub mod solver;
 pub mod source;

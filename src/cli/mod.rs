@@ -15,6 +15,7 @@ pub mod io;
 pub mod limits;
 pub mod load;
 mod picture;
+mod plan;
 pub mod simulate;
 pub mod solve;
 mod solve_stnu;
@@ -64,6 +65,8 @@ pub enum Command {
     Simulate(simulate::Args),
     /// Write a plan's STNU in the CSTNU Tool's GraphML (`--to stnu`).
     Export(export::Args),
+    /// Plan a problem over its domain: write a flexible plan.
+    Plan(plan::Args),
     /// Print what a stage makes of files: tokens, syntax tree, resolved model, ir.
     Dump(dump::Args),
     /// Print a file in canonical layout (or check that it is).
@@ -150,6 +153,12 @@ pub fn main() -> ExitCode {
         Command::Fmt(args) => fmt::run(args, &mut session),
         Command::Build(args) => build::run(args, &mut session),
         Command::Export(args) => export::run(args, &mut session),
+        Command::Plan(args) => {
+            if let Some(code) = plan::run(args, &mut session) {
+                session.flush();
+                return code;
+            }
+        }
         Command::Solve(args) => {
             if let Some(code) = solve::run(args, &mut session) {
                 session.flush();

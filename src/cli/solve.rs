@@ -110,7 +110,11 @@ pub fn run(args: Args, session: &mut Session) -> Option<ExitCode> {
         session.report([unsupported()]);
         return None;
     }
-    let loaded = super::load::load(&args.files, session);
+    let loaded = if args.files.len() == 2 && super::plan::is_problem(&args.files[1]) {
+        loaded_of_problem(&args, session)?
+    } else {
+        super::load::load(&args.files, session)
+    };
     if session.has_errors() {
         return None;
     }
@@ -356,6 +360,23 @@ fn network_of(
             None
         }
     }
+}
+
+/// `tgac solve DOMAIN PROBLEM.pdl`: plans first (a controllable plan when one is
+/// found within the limits); the plan is then solved as a loaded one.
+fn loaded_of_problem(args: &Args, session: &mut Session) -> Option<super::load::Loaded> {
+    let opts = args.lowering.options();
+    let (domain, plan) = super::plan::plan_for_solve(
+        &args.files,
+        &opts.uncontrollable,
+        args.limits.timeout,
+        session,
+    )?;
+    Some(super::load::Loaded {
+        domains: vec![Some(domain)],
+        plans: vec![super::load::LoadedPlan { plan, domain: Some(0) }],
+        ..Default::default()
+    })
 }
 
 pub(super) fn unsupported() -> Diagnostic {
