@@ -45,13 +45,13 @@ fn solve(net: &Network) -> (Verdict, Option<Strategy>) {
     }
 }
 
-fn run_sims(d: &Domain, p: &Plan, opts: &SimOptions) -> Result<simulate::Report, Diagnostic> {
+fn run_sims(d: &Domain, p: &Plan, opts: &SimOptions) -> Result<simulate::Report, Box<Diagnostic>> {
     let net = network(d, p);
     let (verdict, strat) = solve(&net);
     assert_eq!(verdict, Verdict::Controllable);
     let (model, ctl) =
         exec::zone_controller(&net, &net.queries[0], strat.unwrap(), p, Some(d), 10)?;
-    simulate::simulate(ctl, &model, opts)
+    Ok(simulate::simulate(ctl, &model, opts)?)
 }
 
 /// The DC plan of DESIGN.md §4: every run of every nature meets every constraint;

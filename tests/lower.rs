@@ -256,7 +256,7 @@ fn example_verdicts() {
         assert_eq!(verdict(&paper(&d, &p)), want, "{}", path.display());
         seen += 1;
     }
-    assert_eq!(seen, 2);
+    assert!(seen >= 3, "the dc, not_dc and early examples say their verdicts ({seen})");
 }
 
 /// The domain's maximal duration of a controller's value is a deadline of the

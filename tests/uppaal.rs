@@ -28,17 +28,17 @@ fn tmp(name: &str) -> PathBuf {
 }
 
 /// Reads a model (`.xml`, or `.xta` with the `.q` beside it) through the library.
-fn read(sm: &mut SourceMap, path: &Path) -> Result<Elaborated, tgac::diagnostic::Diagnostic> {
+fn read(sm: &mut SourceMap, path: &Path) -> Result<Elaborated, Box<tgac::diagnostic::Diagnostic>> {
     let text = std::fs::read_to_string(path).unwrap();
     let name = path.file_stem().unwrap().to_string_lossy().into_owned();
     let file = sm.add(path.display().to_string(), text.clone());
     if path.extension().is_some_and(|e| e == "xml") {
-        return uppaal::read_xml(file, &name, &text);
+        return uppaal::read_xml(file, &name, &text).map_err(Box::new);
     }
     let q = path.with_extension("q");
     let qtext = std::fs::read_to_string(&q).ok();
     let qfile = qtext.as_ref().map(|t| sm.add(q.display().to_string(), t.clone()));
-    uppaal::read_xta(file, &name, &text, qfile.zip(qtext.as_deref()))
+    uppaal::read_xta(file, &name, &text, qfile.zip(qtext.as_deref())).map_err(Box::new)
 }
 
 fn verdict(net: &Network, q: &Query) -> Option<Verdict> {
@@ -289,7 +289,7 @@ fn round_trip(label: &str, files: &[PathBuf], args: &[&str], solve: bool) {
         let path = dir.join(format!("{stem}.{ext}"));
         let mut sm = SourceMap::new();
         let m = read(&mut sm, &path).unwrap_or_else(|d| {
-            let text = tgac::diagnostic::render_terminal(&[d], &sm, true);
+            let text = tgac::diagnostic::render_terminal(&[*d], &sm, true);
             panic!("{label} {ext}: {text}")
         });
         assert_eq!(
@@ -408,8 +408,11 @@ fn platinum_executive_layouts() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
-/// (from, to, [(clock, value)]) of every `-u->` edge, read the way the loader does.
-fn nature_resets(xta: &str) -> Vec<(String, String, Vec<(String, String)>)> {
+/// One nature's edge as the executive's loader reads it: from, to, [(clock, value)].
+type NatureReset = (String, String, Vec<(String, String)>);
+
+/// Every `-u->` edge, read the way the loader does.
+fn nature_resets(xta: &str) -> Vec<NatureReset> {
     let lines: Vec<&str> = xta.lines().collect();
     let mut out = Vec::new();
     let mut i = 0;
