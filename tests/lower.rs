@@ -235,13 +235,16 @@ fn examples_match_their_mirrors() {
     }
 }
 
-/// Every example plan whose first line says `// expect: VERDICT` gets that verdict.
+/// Every example plan (and every plan of `tests/lower/`, over the same domain) whose
+/// first line says `// expect: VERDICT` gets that verdict.
 #[test]
 fn example_verdicts() {
     use tgac::solver::game::Verdict;
     let dir = examples().join("stnu");
+    let cases = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/lower");
     let mut seen = 0;
-    for entry in std::fs::read_dir(&dir).unwrap() {
+    let entries = std::fs::read_dir(&dir).unwrap().chain(std::fs::read_dir(&cases).unwrap());
+    for entry in entries {
         let path = entry.unwrap().path();
         let text = std::fs::read_to_string(&path).unwrap();
         let Some(expect) = text.lines().next().and_then(|l| l.strip_prefix("// expect: ")) else {
@@ -256,7 +259,10 @@ fn example_verdicts() {
         assert_eq!(verdict(&paper(&d, &p)), want, "{}", path.display());
         seen += 1;
     }
-    assert!(seen >= 3, "the dc, not_dc and early examples say their verdicts ({seen})");
+    assert!(
+        seen >= 4,
+        "the dc, not_dc and early examples and tests/lower say their verdicts ({seen})"
+    );
 }
 
 /// The domain's maximal duration of a controller's value is a deadline of the

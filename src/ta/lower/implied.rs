@@ -43,8 +43,9 @@ pub(super) fn redundant(n: usize, fixed: &[Diff], candidates: &[Diff]) -> Vec<bo
     dropped
 }
 
-/// All-pairs shortest paths (Floyd–Warshall); `None` on a negative cycle.
-fn shortest(n: usize, diffs: &[Diff]) -> Option<Vec<i64>> {
+/// All-pairs shortest paths (Floyd–Warshall) over `n` points and difference edges
+/// `(a, b, w)` (`b − a ≤ w`): the `n × n` distance matrix, `None` on a negative cycle.
+pub(super) fn shortest(n: usize, diffs: &[Diff]) -> Option<Vec<i64>> {
     const INF: i64 = i64::MAX / 4;
     let mut d = vec![INF; n * n];
     for i in 0..n {

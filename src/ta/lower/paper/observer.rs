@@ -47,11 +47,14 @@ impl<'a> Lowering<'a> {
         obs.edges = edges;
         self.net.automata.push(obs);
         let observer = self.net.automata.len() - 1;
+        // The goal holds the Observer in OK too: a nature's move that ends the plan and
+        // breaks a requirement at once (the last token of a timeline ending too early)
+        // reaches the plan's goal and ERR together, and `A[ p U q ]` would count it won.
         let goal = Prop::And(
-            self.tls
-                .iter()
-                .filter(|t| !t.locs.is_empty())
-                .map(|t| Prop::At(t.aut, t.goal))
+            std::iter::once(Prop::At(observer, ok))
+                .chain(
+                    self.tls.iter().filter(|t| !t.locs.is_empty()).map(|t| Prop::At(t.aut, t.goal)),
+                )
                 .collect(),
         );
         self.net.queries.push(Query::Until { safe: Prop::At(observer, ok), goal });

@@ -25,6 +25,7 @@
 //!
 //! See `docs/encoding.md`, "Domain synchronizations", for why each step is exact.
 
+use super::super::implied::{Diff, shortest};
 use super::super::{Event, at, event_of};
 use super::Lowering;
 use crate::diagnostic::Diagnostic;
@@ -34,9 +35,6 @@ use crate::ir::{
 };
 use crate::source::Origin;
 use std::collections::BTreeMap;
-
-/// `to - from <= w` between nodes of the good-run network.
-type Diff = (usize, usize, i64);
 
 const INF: i64 = i64::MAX / 4;
 
@@ -740,32 +738,6 @@ impl Slots {
             self.fix(ra, &v);
         }
     }
-}
-
-/// All-pairs shortest paths (Floyd–Warshall); `None` on a negative cycle.
-fn shortest(n: usize, diffs: &[Diff]) -> Option<Vec<i64>> {
-    let mut d = vec![INF; n * n];
-    for i in 0..n {
-        d[i * n + i] = 0;
-    }
-    for &(a, b, w) in diffs {
-        d[a * n + b] = d[a * n + b].min(w);
-    }
-    for k in 0..n {
-        for i in 0..n {
-            let dik = d[i * n + k];
-            if dik >= INF {
-                continue;
-            }
-            for j in 0..n {
-                let v = dik + d[k * n + j];
-                if v < d[i * n + j] {
-                    d[i * n + j] = v;
-                }
-            }
-        }
-    }
-    (0..n).all(|i| d[i * n + i] >= 0).then_some(d)
 }
 
 /// Do `diffs` keep the closed network `closure` consistent? (Each added edge is
