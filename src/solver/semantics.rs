@@ -45,6 +45,8 @@ pub struct System<'n> {
     /// No clock difference in the network or the query: `Extra+_M` applies.
     pub diagonal_free: bool,
     nature_locs: Vec<Vec<bool>>,
+    /// Some channel is urgent (otherwise no move needs looking at for urgency).
+    has_urgent: bool,
 }
 
 impl<'n> System<'n> {
@@ -65,8 +67,14 @@ impl<'n> System<'n> {
                     .collect()
             })
             .collect();
-        let mut sys =
-            System { net, dim, max_consts: vec![0; dim], diagonal_free: false, nature_locs };
+        let mut sys = System {
+            net,
+            dim,
+            max_consts: vec![0; dim],
+            diagonal_free: false,
+            nature_locs,
+            has_urgent: net.channels.iter().any(|c| c.urgent),
+        };
         sys.compute_max_consts(extra_props);
         Ok(sys)
     }
@@ -103,7 +111,7 @@ impl<'n> System<'n> {
     /// one of those is nature's. Urgent channels carry no clock guards (checked by
     /// [`validate`]), so this is a property of the discrete state.
     fn urgent_sync(&self, d: &Discrete) -> (bool, bool) {
-        if !self.net.channels.iter().any(|c| c.urgent) {
+        if !self.has_urgent {
             return (false, false);
         }
         let urgent = |m: &Move| {
