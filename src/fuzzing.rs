@@ -16,14 +16,18 @@
 use crate::cli::{ErrorFormat, Session, load};
 use crate::diagnostic::{self, Diagnostic};
 use crate::solver::{self, Options};
+use crate::source::FileId;
+use crate::syntax::ast;
 use crate::ta::lower::{Encoding, Options as LowerOptions};
+use std::sync::OnceLock;
 use std::time::Duration;
 
-/// The symbolic states a fuzzer's solve (networks, UPPAAL models) may explore. A
-/// decided game's strategy is then extracted and checked in closed loop, which no
-/// limit bounds: with 100 states a 15-process UPPAAL model took 0.9 s of CPU
-/// instrumented, over the fuzzers' 2 s under the machine's load
-/// (`fuzz/regressions/uppaal/closed-loop-check-of-15-processes.xta`).
+/// The symbolic states a fuzzer's solve (networks, UPPAAL models) may explore. The
+/// solves are without evidence: a decided game's strategy would be extracted and
+/// checked in closed loop, which no limit bounds and which was 80% of a heavy input's
+/// time (a 15-process UPPAAL model, 0.6 s of CPU instrumented with 40 states:
+/// `fuzz/regressions/uppaal/closed-loop-check-of-15-processes.xta`); the readers are
+/// what is fuzzed here, the strategies are checked by the solver's own tests.
 const SOLVE_STATES: usize = 40;
 
 /// The domain that problems and plans of the fuzzers are checked against.
@@ -120,38 +124,75 @@ pub struct Report {
 /// files). Invalid UTF-8 is reported as `tgac check` reports it (E0001) and the
 /// text is then read with replacement characters, so that the readers see it too.
 pub fn run(target: Target, data: &[u8]) -> Report {
-    let mut files: Vec<(&str, &[u8])> =
-        target.companions().iter().map(|(name, text)| (*name, text.as_bytes())).collect();
-    files.push((target.file_name(), data));
-    run_files(target, &files)
+    let mut session = new_session();
+    // The companions come first: the rover domain is the session's first file, whose
+    // parse tree is made once a process (`rover_tree`), not once an input.
+    let parsed: Vec<_> = target
+        .companions()
+        .iter()
+        .map(|(name, text)| {
+            let id = session.sources.add(*name, *text);
+            (id, companion_tree(id, text))
+        })
+        .collect();
+    let id = add_input(&mut session, target.file_name(), data);
+    finish(target, session, parsed, &[id])
+}
+
+/// The parse tree of the rover domain as file `id` (the first of a session), made
+/// once a process: it parses without diagnostics and parsing is deterministic, so the
+/// tree is the one `load` would make again.
+fn companion_tree(id: FileId, text: &str) -> ast::File {
+    static ROVER_TREE: OnceLock<(FileId, ast::File)> = OnceLock::new();
+    let (first, tree) = ROVER_TREE.get_or_init(|| (id, crate::syntax::parse(id, ROVER).0));
+    if *first == id && text == ROVER { tree.clone() } else { crate::syntax::parse(id, text).0 }
+}
+
+fn new_session() -> Session {
+    Session {
+        sources: Default::default(),
+        diagnostics: Vec::new(),
+        error_format: ErrorFormat::Human,
+        color: false,
+    }
+}
+
+/// Adds an input file to the session as `tgac check` reads it: invalid UTF-8 is
+/// E0001, then read with replacement characters.
+fn add_input(session: &mut Session, name: &str, data: &[u8]) -> FileId {
+    let text = match std::str::from_utf8(data) {
+        Ok(t) => t.to_string(),
+        Err(e) => {
+            session.report([Diagnostic::error("E0001", format!("cannot read `{name}`: {e}"))]);
+            String::from_utf8_lossy(data).into_owned()
+        }
+    };
+    session.sources.add(name, text)
 }
 
 /// Runs several files together as `tgac check` would, then does what `target`
 /// does with a clean input (the structure-aware fuzzer gives a generated domain
 /// with a generated plan).
 pub fn run_files(target: Target, files: &[(&str, &[u8])]) -> Report {
-    let mut session = Session {
-        sources: Default::default(),
-        diagnostics: Vec::new(),
-        error_format: ErrorFormat::Human,
-        color: false,
-    };
-    let mut ids = Vec::new();
-    for (name, data) in files {
-        let text = match std::str::from_utf8(data) {
-            Ok(t) => t.to_string(),
-            Err(e) => {
-                session.report([Diagnostic::error("E0001", format!("cannot read `{name}`: {e}"))]);
-                String::from_utf8_lossy(data).into_owned()
-            }
-        };
-        ids.push(session.sources.add(*name, text));
-    }
-    let network = match (target, ids.as_slice()) {
+    let mut session = new_session();
+    let ids: Vec<FileId> =
+        files.iter().map(|(name, data)| add_input(&mut session, name, data)).collect();
+    finish(target, session, Vec::new(), &ids)
+}
+
+/// Reads the files `ids` (with the trees `parsed` before), does what `target` does
+/// with a clean input, renders.
+fn finish(
+    target: Target,
+    mut session: Session,
+    parsed: Vec<(FileId, ast::File)>,
+    ids: &[FileId],
+) -> Report {
+    let network = match (target, ids) {
         (Target::Uppaal, [id]) => uppaal_run(*id, &mut session),
         (Target::Stnu, [id]) => stnu_run(*id, &mut session),
         _ => {
-            let loaded = load::load_sources(&ids, &mut session);
+            let loaded = load::load_parsed(parsed, ids, &mut session);
             !session.has_errors() && clean_run(target, &loaded, &mut session)
         }
     };
@@ -162,7 +203,7 @@ pub fn run_files(target: Target, files: &[(&str, &[u8])]) -> Report {
 /// else XTA, its `.q` text after the first NUL byte (the seeds are made so). Every
 /// query is answered with small limits (`control_t*` ones by the time-optimal
 /// solver, whose bisection solves up to about sixty games: 10 ms each).
-fn uppaal_run(id: crate::source::FileId, session: &mut Session) -> bool {
+fn uppaal_run(id: FileId, session: &mut Session) -> bool {
     let text = session.sources.get(id).text.clone();
     let read = if crate::uppaal::is_xml(&text) {
         crate::uppaal::read_xml(id, "fuzz", &text)
@@ -200,7 +241,7 @@ fn uppaal_run(id: crate::source::FileId, session: &mut Session) -> bool {
             timeout: Some(Duration::from_millis(ms)),
             ..Options::default()
         };
-        match crate::uppaal::answer(&model.net, q, &mut opts, true) {
+        match crate::uppaal::answer(&model.net, q, &mut opts, false) {
             Ok(a) => {
                 if let solver::Decision::Unknown { limit, stats } = a.decision {
                     session.report([solver::limit_diagnostic(&limit, &stats)]);
@@ -214,7 +255,7 @@ fn uppaal_run(id: crate::source::FileId, session: &mut Session) -> bool {
 
 /// A GraphML STNU as `tgac solve NET.stnu` reads it: validated, then checked for
 /// dynamic controllability (Morris 2014), the controller or the cycle rendered.
-fn stnu_run(id: crate::source::FileId, session: &mut Session) -> bool {
+fn stnu_run(id: FileId, session: &mut Session) -> bool {
     let net = match crate::stnu::graphml::read(id, &session.sources.get(id).text) {
         Ok(net) => net,
         Err(d) => {
@@ -260,7 +301,8 @@ fn clean_run(target: Target, loaded: &load::Loaded, session: &mut Session) -> bo
     }
 }
 
-/// Solves every query of `net` with evidence, within [`SOLVE_STATES`] states and 0.2 s (a fuzzer input must take under 2 s, strategy extraction and its check included).
+/// Solves every query of `net` (without evidence) within [`SOLVE_STATES`] states
+/// and 0.2 s (a fuzzer input must take under 2 s).
 fn solve_bounded(net: &crate::ta::Network, session: &mut Session) {
     for query in &net.queries {
         let mut opts = Options {
@@ -268,7 +310,7 @@ fn solve_bounded(net: &crate::ta::Network, session: &mut Session) {
             timeout: Some(Duration::from_millis(200)),
             ..Options::default()
         };
-        match solver::decide(net, query, &mut opts, true) {
+        match solver::decide(net, query, &mut opts, false) {
             Ok(solver::Decision::Unknown { limit, stats }) => {
                 session.report([solver::limit_diagnostic(&limit, &stats)])
             }
@@ -278,10 +320,20 @@ fn solve_bounded(net: &crate::ta::Network, session: &mut Session) {
     }
 }
 
-/// Renders every diagnostic both ways (the JSON must parse back) and reports.
+/// The diagnostics of an input that are rendered graphically (miette); the others
+/// are rendered in the plain form, and all as JSON. An input of garbage has hundreds
+/// of diagnostics of a few kinds, each rendered by the same code: beyond the first
+/// few, miette's rendering (line wrapping with Unicode line breaks, context lines)
+/// found nothing new and was most of an input's time.
+pub const GRAPHICAL_DIAGNOSTICS: usize = 4;
+
+/// Renders the diagnostics (the first [`GRAPHICAL_DIAGNOSTICS`] graphically, the
+/// others plainly, all as JSON, which must parse back) and reports.
 fn render(session: Session, network: bool) -> Report {
     let diags = &session.diagnostics;
-    let graphical = diagnostic::render_terminal(diags, &session.sources, true);
+    let (shown, rest) = diags.split_at(diags.len().min(GRAPHICAL_DIAGNOSTICS));
+    let mut graphical = diagnostic::render_terminal(shown, &session.sources, true);
+    graphical.push_str(&diagnostic::render_plain(rest, &session.sources));
     let json = diagnostic::render_json(diags, &session.sources);
     for line in json.lines() {
         let back: Result<serde_json::Value, _> = serde_json::from_str(line);

@@ -67,9 +67,19 @@ pub fn load(paths: &[PathBuf], session: &mut Session) -> Loaded {
 /// Parses and checks files already in `session.sources` (what [`load`] does after
 /// reading; the fuzzing entry points call it on generated text).
 pub fn load_sources(files: &[FileId], session: &mut Session) -> Loaded {
+    load_parsed(Vec::new(), files, session)
+}
+
+/// [`load_sources`] with language files parsed before, `(file, tree)`, checked
+/// first together with `files` (their parse diagnostics are the caller's): the
+/// fuzzers parse their companion domain once a process, not once an input.
+pub fn load_parsed(
+    mut parsed: Vec<(FileId, ast::File)>,
+    files: &[FileId],
+    session: &mut Session,
+) -> Loaded {
     let mut loaded = Loaded::default();
     let mut platinum = Vec::new();
-    let mut parsed = Vec::new();
     for &id in files {
         let text = &session.sources.get(id).text;
         if let Some(d) = empty_file(id, text) {

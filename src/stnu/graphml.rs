@@ -15,7 +15,13 @@ use std::collections::HashMap;
 
 /// Does `text` look like GraphML?
 pub fn is_graphml(text: &str) -> bool {
-    let head: String = text.chars().take(2000).collect();
+    // Every file of a run is asked this: the first 2,000 characters are looked at,
+    // without copying them, only when the text starts like XML.
+    if !text.trim_start().starts_with('<') {
+        return false;
+    }
+    let end = text.char_indices().nth(2000).map_or(text.len(), |(i, _)| i);
+    let head = &text[..end];
     head.trim_start().starts_with('<') && head.contains("<graphml")
 }
 
