@@ -184,6 +184,9 @@ pub struct DState {
     /// Per move: whether it is nature's and leads into the sink (computed once, when
     /// the state is interned; every expansion of its zones reads it).
     to_sink: Vec<bool>,
+    /// Where nature can move into the sink at once (the union of those moves' enabled
+    /// zones): computed once, when the state is interned (see `live_part`).
+    doomed: Federation,
     /// Symbolic states with a move into this discrete state.
     preds: Vec<usize>,
     reduced_len: usize,
@@ -406,13 +409,18 @@ impl<'n> Game<'n> {
         let decided = sink || goal.contains_dbm(&Dbm::universe(dim));
         let moves = if decided { Vec::new() } else { self.sys.moves(&disc)? };
         let inv = self.sys.invariant(&disc);
-        let to_sink =
+        let to_sink: Vec<bool> =
             moves.iter().map(|m| !m.controllable && self.leads_to_sink(&m.target)).collect();
+        let mut doomed = Federation::empty(dim);
+        for (m, _) in moves.iter().zip(&to_sink).filter(|(_, s)| **s) {
+            doomed.union(&self.sys.enabled_zone(m, &inv));
+        }
         self.ds.push(DState {
             disc: disc.clone(),
             moves,
             inv,
             to_sink,
+            doomed,
             goal,
             bad,
             zones: Vec::new(),
@@ -487,16 +495,12 @@ impl<'n> Game<'n> {
     /// nature can move into the sink at once (they are lost by the controller, won by
     /// nature, whatever follows), or a convex zone around what is left. See
     /// "Reductions" in docs/solver.md.
-    pub(super) fn live_part(&self, d: usize, zone: &Dbm, to_sink: &[bool]) -> Dbm {
-        let ds = &self.ds[d];
-        let mut doomed = Federation::empty(self.sys.dim);
-        for (m, _) in ds.moves.iter().zip(to_sink).filter(|(_, s)| **s) {
-            doomed.union(&self.sys.enabled_zone(m, &ds.inv));
-        }
+    pub(super) fn live_part(&self, d: usize, zone: &Dbm) -> Dbm {
+        let doomed = &self.ds[d].doomed;
         if doomed.is_empty() {
             return zone.clone();
         }
-        let live = Federation::from_dbm(zone.clone()).subtract(&doomed);
+        let live = Federation::from_dbm(zone.clone()).subtract(doomed);
         let mut zones = live.zones().iter();
         let Some(first) = zones.next() else { return Dbm::empty(self.sys.dim) };
         zones.fold(first.clone(), |h, z| h.convex_hull(z))
@@ -513,7 +517,7 @@ impl<'n> Game<'n> {
         let mut succ = Vec::new();
         let mut posts = Vec::new();
         let to_sink = self.to_sink(d);
-        let live = self.live_part(d, &zone, &to_sink);
+        let live = self.live_part(d, &zone);
         for (mi, &sink_move) in to_sink.iter().enumerate() {
             // Nature's moves into the sink from the whole zone, the others from its
             // live part (as in the backward algorithm).

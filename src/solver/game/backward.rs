@@ -106,7 +106,7 @@ impl<'n> Game<'n> {
         let mut succ = Vec::new();
         if !self.terminal(d, &hull) {
             let to_sink = self.to_sink(d);
-            let live = self.live_part(d, &hull, &to_sink);
+            let live = self.live_part(d, &hull);
             for (mi, &sink_move) in to_sink.iter().enumerate() {
                 // Nature's moves into the sink are taken from the whole hull (they
                 // decide the points they leave), the others from its live part.
