@@ -649,15 +649,20 @@ fn wrong_strategy_fails_the_check() {
         panic!("decided")
     };
     let good = tgac::solver::strategy::controller_strategy(&solved.game);
-    assert!(tgac::solver::check::check_strategy(&solved.game, &good).is_ok());
+    use tgac::solver::check::{Budget, Stopped, check_strategy};
+    assert!(check_strategy(&solved.game, &good, Budget::unlimited()).is_ok());
+    // A check out of time stops with the solve's time limit, not a verdict.
+    let no_time = Options { timeout: Some(std::time::Duration::ZERO), ..Options::default() };
+    let stopped = check_strategy(&solved.game, &good, Budget::left(&no_time, Default::default()));
+    assert!(matches!(stopped, Err(Stopped::Limit(game::Limit::Timeout(_)))));
     let zone = tgac::solver::zone::Federation::universe(net.clocks.len() + 1);
     let disc = solved.game.ds[0].disc.clone();
     let wrong = Strategy {
         player: Player::Controller,
         states: vec![StateRules { disc, rules: vec![Rule { zone, action: Action::Wait }] }],
     };
-    let err = tgac::solver::check::check_strategy(&solved.game, &wrong).unwrap_err();
-    assert_eq!(err.code, "E0606");
+    let err = check_strategy(&solved.game, &wrong, Budget::unlimited()).unwrap_err();
+    assert_eq!(err.into_diagnostic().code, "E0606");
 }
 
 /// A zero timeout ends the solve without a verdict.
@@ -985,7 +990,7 @@ fn time_optimal_games() {
 /// strategy of bound T wins `goal ∧ t <= T` and loses `goal ∧ t <= T - 1`.
 #[test]
 fn time_optimum_is_the_worst_closed_loop_play() {
-    use tgac::solver::check::closed_loop_wins;
+    use tgac::solver::check::{Budget, closed_loop_wins};
     use tgac::solver::game::Objective;
     use tgac::solver::optimal::with_time;
     use tgac::solver::semantics::System;
@@ -998,7 +1003,7 @@ fn time_optimum_is_the_worst_closed_loop_play() {
             let obj = Objective::of(&qt);
             let sys = System::new(&n, &[&obj.goal, &obj.bad]).unwrap();
             assert_eq!(
-                closed_loop_wins(&sys, &obj, &ev.strategy).unwrap(),
+                closed_loop_wins(&sys, &obj, &ev.strategy, Budget::unlimited()).unwrap(),
                 wins,
                 "{nat} {ctl} {bound}"
             );
@@ -1019,6 +1024,7 @@ fn time_objective_needs_reachability() {
 /// (E0632).
 #[test]
 fn time_bounds_out_of_range_or_loose() {
+    use tgac::solver::check::Budget;
     use tgac::solver::optimal::{check_tight, with_time};
     // Two waits of 3e8 in a row: 6e8 is beyond the zones' 536,870,911.
     let mut o = one();
@@ -1033,9 +1039,9 @@ fn time_bounds_out_of_range_or_loose() {
     let (net, q) = two_ways(5, 3);
     let (t, ev) = optimum(&net, &q);
     let (n, _) = with_time(&net, &q, None, t + 1).unwrap();
-    let err = check_tight(&n, &q, None, t + 1, &ev.strategy).unwrap_err();
+    let err = check_tight(&n, &q, None, t + 1, &ev.strategy, Budget::unlimited()).unwrap_err();
     assert_eq!(err.code, "E0632");
-    assert!(check_tight(&n, &q, None, t, &ev.strategy).is_ok());
+    assert!(check_tight(&n, &q, None, t, &ev.strategy, Budget::unlimited()).unwrap().is_none());
 }
 
 // ------------------------------------------------------------------- reductions

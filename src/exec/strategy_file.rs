@@ -13,7 +13,7 @@
 //! like every strategy ([`read_checked`]): one that does not win is E1014.
 
 use crate::diagnostic::{CodeInfo, Diagnostic};
-use crate::solver::check::closed_loop_wins;
+use crate::solver::check::{Budget, Stopped, closed_loop_wins};
 use crate::solver::game::Objective;
 use crate::solver::print::transition_text;
 use crate::solver::semantics::{Discrete, System};
@@ -57,7 +57,9 @@ pub fn read_checked(
     }
     let obj = Objective::of(query);
     let sys = System::new(net, &[&obj.goal, &obj.bad])?;
-    if !closed_loop_wins(&sys, &obj, &strat)? {
+    let wins = closed_loop_wins(&sys, &obj, &strat, Budget::unlimited())
+        .map_err(Stopped::into_diagnostic)?;
+    if !wins {
         return Err(Diagnostic::error(
             "E1014",
             "the strategy of the file does not win the plan's game: some play of its closed loop breaks the plan",

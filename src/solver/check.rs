@@ -13,14 +13,93 @@
 //!   must be in `X`.
 //! - `A[p W q]` / `A[] p`: the least set `L` from which nature can force a bad point
 //!   or a time-lock against the strategy; the initial state must not be in `L`.
+//!
+//! The check runs within what is left of the solve's limits ([`Budget`]): time and
+//! memory, checked between states of the loop and steps of the fixpoint.
 
-use super::game::{Game, Objective, Reacher, forcing};
+use super::game::{Game, Limit, Objective, Options, Reacher, forcing, memory_kib};
 use super::order::StateGraph;
 use super::semantics::{Discrete, Move, System, join};
 use super::strategy::{Action, Strategy};
 use super::zone::{Dbm, Federation};
 use crate::diagnostic::Diagnostic;
 use std::collections::HashMap;
+use std::time::{Duration, Instant};
+
+/// The limits a closed-loop check runs within: what a solve's `--timeout` and
+/// `--max-memory` leave (the states limit is the solver's, not the loop's).
+#[derive(Clone, Copy, Debug)]
+pub struct Budget {
+    /// When the solve started (a timeout is reported from there).
+    started: Instant,
+    timeout: Option<Duration>,
+    max_memory: Option<u64>,
+}
+
+impl Budget {
+    /// No limit.
+    pub fn unlimited() -> Budget {
+        Budget { started: Instant::now(), timeout: None, max_memory: None }
+    }
+
+    /// The limits of `opts` for a solve that has already run for `spent`.
+    pub fn left(opts: &Options, spent: Duration) -> Budget {
+        let now = Instant::now();
+        Budget {
+            started: now.checked_sub(spent).unwrap_or(now),
+            timeout: opts.timeout,
+            max_memory: opts.max_memory,
+        }
+    }
+
+    /// The limit reached, if any (memory is read every 1,024 ticks).
+    fn reached(&self, tick: u64) -> Option<Limit> {
+        if let Some(t) = self.timeout
+            && self.started.elapsed() > t
+        {
+            return Some(Limit::Timeout(self.started.elapsed()));
+        }
+        if let Some(m) = self.max_memory
+            && tick.is_multiple_of(1024)
+            && let Some(rss) = memory_kib("VmRSS:")
+            && rss * 1024 > m
+        {
+            return Some(Limit::Memory(rss * 1024));
+        }
+        None
+    }
+}
+
+/// Why a closed-loop check did not answer.
+#[derive(Debug)]
+pub enum Stopped {
+    /// A limit of its [`Budget`].
+    Limit(Limit),
+    /// A run-time error of the network or the query.
+    Error(Diagnostic),
+}
+
+impl Stopped {
+    /// The stop as a diagnostic (a limit as `solve` reports one, without statistics).
+    pub fn into_diagnostic(self) -> Diagnostic {
+        match self {
+            Stopped::Limit(l) => Diagnostic::error(l.code(), format!("closed-loop check: {l}")),
+            Stopped::Error(d) => d,
+        }
+    }
+}
+
+impl From<Diagnostic> for Stopped {
+    fn from(d: Diagnostic) -> Stopped {
+        Stopped::Error(d)
+    }
+}
+
+impl From<Limit> for Stopped {
+    fn from(l: Limit) -> Stopped {
+        Stopped::Limit(l)
+    }
+}
 
 struct Node {
     d: usize,
@@ -39,30 +118,36 @@ struct Loop<'a, 'n> {
     index: HashMap<Discrete, usize>,
     nodes: Vec<Node>,
     by_disc: Vec<Vec<usize>>,
+    budget: Budget,
 }
 
-/// Checks `strat` (the controller's) on the closed loop; an error is E0606.
-pub fn check_strategy(game: &Game, strat: &Strategy) -> Result<(), Diagnostic> {
-    let (ok, nodes, discs) = closed_loop(&game.sys, &game.obj, strat)?;
+/// Checks `strat` (the controller's) on the closed loop within `budget`; a
+/// failure is E0606.
+pub fn check_strategy(game: &Game, strat: &Strategy, budget: Budget) -> Result<(), Stopped> {
+    let (ok, nodes, discs) = closed_loop(&game.sys, &game.obj, strat, budget)?;
     if ok {
         Ok(())
     } else {
-        Err(Diagnostic::error(
-            "E0606",
-            "internal error: the controller failed its closed-loop check and was not written",
-        )
-        .note(format!("closed loop: {nodes} symbolic states over {discs} discrete states"))
-        .help("this is a bug of tgac's solver; please report it with the network"))
+        Err(Stopped::Error(
+            Diagnostic::error(
+                "E0606",
+                "internal error: the controller failed its closed-loop check and was not written",
+            )
+            .note(format!("closed loop: {nodes} symbolic states over {discs} discrete states"))
+            .help("this is a bug of tgac's solver; please report it with the network"),
+        ))
     }
 }
 
-/// Whether `strat` (the controller's) wins `obj` on the closed loop with `sys`.
+/// Whether `strat` (the controller's) wins `obj` on the closed loop with `sys`,
+/// within `budget`.
 pub fn closed_loop_wins(
     sys: &System,
     obj: &Objective,
     strat: &Strategy,
-) -> Result<bool, Diagnostic> {
-    closed_loop(sys, obj, strat).map(|(ok, _, _)| ok)
+    budget: Budget,
+) -> Result<bool, Stopped> {
+    closed_loop(sys, obj, strat, budget).map(|(ok, _, _)| ok)
 }
 
 /// The verdict on the closed loop, with its numbers of symbolic and discrete states.
@@ -70,7 +155,8 @@ fn closed_loop(
     sys: &System,
     obj: &Objective,
     strat: &Strategy,
-) -> Result<(bool, usize, usize), Diagnostic> {
+    budget: Budget,
+) -> Result<(bool, usize, usize), Stopped> {
     let mut lp = Loop {
         sys,
         obj,
@@ -80,11 +166,12 @@ fn closed_loop(
         index: HashMap::new(),
         nodes: Vec::new(),
         by_disc: Vec::new(),
+        budget,
     };
     lp.explore()?;
     let ok = match obj.reacher {
-        Reacher::Controller => lp.reach_fixpoint(),
-        Reacher::Nature => !lp.nature_fixpoint(),
+        Reacher::Controller => lp.reach_fixpoint()?,
+        Reacher::Nature => !lp.nature_fixpoint()?,
     };
     Ok((ok, lp.nodes.len(), lp.discs.len()))
 }
@@ -131,13 +218,16 @@ impl Loop<'_, '_> {
         self.props[d].1.clone()
     }
 
-    fn explore(&mut self) -> Result<(), Diagnostic> {
+    fn explore(&mut self) -> Result<(), Stopped> {
         let d0 = self.sys.initial();
         let z0 = self.sys.initial_zone(&d0)?;
         let d0 = self.intern(d0)?;
         self.push(d0, z0);
         let mut next = 0;
         while next < self.nodes.len() {
+            if let Some(limit) = self.budget.reached(next as u64) {
+                return Err(limit.into());
+            }
             self.expand(next)?;
             next += 1;
         }
@@ -235,15 +325,18 @@ impl Loop<'_, '_> {
     }
 
     /// The controller's reachability on the loop; true when the initial state is won.
-    fn reach_fixpoint(&self) -> bool {
+    fn reach_fixpoint(&self) -> Result<bool, Limit> {
         let st = self.statics();
-        let x = self.fixpoint(|n, x| self.reach_step(n, &st[n], x));
-        x[0].contains_dbm(&Dbm::zero(self.sys().dim))
+        let x = self.fixpoint(|n, x| self.reach_step(n, &st[n], x))?;
+        Ok(x[0].contains_dbm(&Dbm::zero(self.sys().dim)))
     }
 
     /// The least fixpoint of `step` by a worklist: a node is re-evaluated when the
     /// set of one of its successors' discrete states grew.
-    fn fixpoint(&self, step: impl Fn(usize, &[Federation]) -> Federation) -> Vec<Federation> {
+    fn fixpoint(
+        &self,
+        step: impl Fn(usize, &[Federation]) -> Federation,
+    ) -> Result<Vec<Federation>, Limit> {
         let mut preds: Vec<Vec<usize>> = vec![Vec::new(); self.discs.len()];
         for (n, node) in self.nodes.iter().enumerate() {
             for &(_, t) in &node.succ {
@@ -256,7 +349,12 @@ impl Loop<'_, '_> {
         let mut reduced = vec![0; self.discs.len()];
         let mut queued = vec![true; self.nodes.len()];
         let mut work: std::collections::VecDeque<usize> = self.successors_first().into();
+        let mut tick = 0u64;
         while let Some(n) = work.pop_front() {
+            tick += 1;
+            if let Some(limit) = self.budget.reached(tick) {
+                return Err(limit);
+            }
             queued[n] = false;
             let d = self.nodes[n].d;
             let w = step(n, &x);
@@ -275,7 +373,7 @@ impl Loop<'_, '_> {
                 }
             }
         }
-        x
+        Ok(x)
     }
 
     /// The nodes ordered so that those of a discrete state come after those of its
@@ -320,10 +418,10 @@ impl Loop<'_, '_> {
 
     /// Nature's reachability of a bad point against the strategy; true when nature
     /// wins the initial state.
-    fn nature_fixpoint(&self) -> bool {
+    fn nature_fixpoint(&self) -> Result<bool, Limit> {
         let st = self.statics();
-        let l = self.fixpoint(|n, l| self.nature_step(n, &st[n], l));
-        l[0].contains_dbm(&Dbm::zero(self.sys().dim))
+        let l = self.fixpoint(|n, l| self.nature_step(n, &st[n], l))?;
+        Ok(l[0].contains_dbm(&Dbm::zero(self.sys().dim)))
     }
 
     fn nature_step(&self, n: usize, st: &Static, l: &[Federation]) -> Federation {

@@ -61,7 +61,15 @@ pub fn decide(
         let strat = match solved.verdict {
             Verdict::Controllable => {
                 let s = strategy::controller_strategy(&solved.game);
-                check::check_strategy(&solved.game, &s)?;
+                let spent = std::time::Duration::from_secs_f64(solved.stats.seconds);
+                match check::check_strategy(&solved.game, &s, check::Budget::left(opts, spent)) {
+                    Ok(()) => {}
+                    // The strategy is written only once checked: within the limits, or not at all.
+                    Err(check::Stopped::Limit(limit)) => {
+                        return Ok(Decision::Unknown { limit, stats });
+                    }
+                    Err(check::Stopped::Error(d)) => return Err(d),
+                }
                 s
             }
             Verdict::NotControllable => strategy::nature_strategy(&solved.game),

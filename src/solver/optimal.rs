@@ -15,7 +15,7 @@
 //! optimum is only approached (a strict bound such as `x > 2`), `T` is the least
 //! integer above it.
 
-use super::game::{Objective, Stats};
+use super::game::{Limit, Objective, Stats};
 use super::semantics::System;
 use super::{Decision, Rendered, check};
 use crate::diagnostic::Diagnostic;
@@ -147,27 +147,45 @@ pub fn time_optimal(
     else {
         return unknown(opts);
     };
-    check_tight(&n, query, target, hi, &evidence.strategy)?;
+    if check_tight(
+        &n,
+        query,
+        target,
+        hi,
+        &evidence.strategy,
+        check::Budget::left(opts, std::time::Duration::ZERO),
+    )?
+    .is_some()
+    {
+        return unknown(opts);
+    }
     Ok(TimeOutcome::Optimal { bound: hi, net: n, query: q, evidence, stats, solves: solves + 1 })
 }
 
 /// The strategy of bound `bound` (on `n`, the network with the clock of [`with_time`])
 /// must fail the goal within `bound - 1`: some play
 /// of its closed loop takes `bound` (else the claimed optimum is loose: E0632).
+/// `Some(limit)` when the check stopped at a limit of `budget`.
 pub fn check_tight(
     n: &Network,
     query: &Query,
     target: Option<&Prop>,
     bound: i64,
     strat: &super::strategy::Strategy,
-) -> Result<(), Diagnostic> {
+    budget: check::Budget,
+) -> Result<Option<Limit>, Diagnostic> {
     if bound == 0 {
-        return Ok(());
+        return Ok(None);
     }
     let (_, tighter) = with_time(&strip_clock(n), query, target, bound - 1)?;
     let obj = Objective::of(&tighter);
     let sys = System::new(n, &[&obj.goal, &obj.bad])?;
-    if check::closed_loop_wins(&sys, &obj, strat)? {
+    let wins = match check::closed_loop_wins(&sys, &obj, strat, budget) {
+        Ok(wins) => wins,
+        Err(check::Stopped::Limit(limit)) => return Ok(Some(limit)),
+        Err(check::Stopped::Error(d)) => return Err(d),
+    };
+    if wins {
         return Err(Diagnostic::error(
             "E0632",
             format!(
@@ -177,7 +195,7 @@ pub fn check_tight(
         )
         .help("this is a bug of tgac's solver; please report it with the network"));
     }
-    Ok(())
+    Ok(None)
 }
 
 /// `n` without its last clock (the one [`with_time`] added), so that adding it
