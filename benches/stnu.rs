@@ -74,9 +74,9 @@ fn dispatchable(net: &Network) -> Dispatchable {
     }
 }
 
-/// One execution with nature at the middle of its bounds; returns the events fed.
-fn execute(d: &Dispatchable) -> usize {
-    let mut disp = Dispatcher::new(d);
+/// One execution of `disp` (a fresh dispatcher of `d`) with nature at the middle of
+/// its bounds; returns the events fed.
+fn execute(d: &Dispatchable, mut disp: Dispatcher) -> usize {
     let mut pending: Vec<(i64, usize)> = Vec::new();
     let mut event = Event::Tick { time: 0 };
     let mut events = 0;
@@ -175,12 +175,20 @@ fn bench(c: &mut Criterion) {
     nets.extend(grid().into_iter().filter(|(c, _)| c == "goac_3p_1w_10f" || c == "goac_5p_1w_10f"));
     for (name, net) in nets {
         let d = dispatchable(&net);
-        let events = execute(&d);
-        eprintln!("{name}: {events} events per execution");
-        g.bench_function(format!("execution of {name} ({events} events)"), |b| {
-            b.iter(|| execute(black_box(&d)))
-        });
         let idle = Dispatcher::new(&d);
+        let events = execute(&d, idle.clone());
+        eprintln!("{name}: {events} events per execution");
+        // The dispatcher is built (once per plan, before execution) outside the timing.
+        g.bench_function(format!("execution of {name} ({events} events)"), |b| {
+            b.iter_batched(
+                || idle.clone(),
+                |x| execute(black_box(&d), x),
+                criterion::BatchSize::SmallInput,
+            )
+        });
+        g.bench_function(format!("building the dispatcher of {name}"), |b| {
+            b.iter(|| Dispatcher::new(black_box(&d)))
+        });
         g.bench_function(format!("idle tick {name}"), |b| {
             b.iter_batched_ref(
                 || {
