@@ -139,6 +139,12 @@ const REFUSALS: &[(&str, &str, &str, &str)] = &[
     ("process P() { state a; init a; }\nsystem Q;", "", "E0817", "Q"),
     ("int[0,3] n = 5;", "", "E0811", "n = 5"),
     (
+        "process P() { state a, b; init a; trans a -> b { select i : int[0, 999], j : int[0, 999]; }; }\nsystem P;",
+        "",
+        "E0825",
+        "j",
+    ),
+    (
         "clock x; bool b;\nprocess P() { state a, c; init a; trans a -> c { guard x > 1 || b; }; }\nsystem P;",
         "",
         "E0812",

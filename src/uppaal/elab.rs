@@ -13,6 +13,9 @@ use crate::ta::{self, BinOp, ClockAtom, Expr, Network, Rel, VarKind};
 use std::collections::HashMap;
 use std::rc::Rc;
 
+/// The edges a transition's selects may expand into (one per combination of values).
+const MAX_SELECT_EDGES: u128 = 100_000;
+
 type R<T> = Result<T, Diagnostic>;
 
 /// What a name stands for. Arrays are trees of places.
@@ -584,6 +587,7 @@ impl Elab {
     fn edges(&self, tr: &Trans, frame: &Rc<Frame>, what: &str) -> R<Vec<ta::Edge>> {
         let mut combos: Vec<Vec<(String, i64)>> = vec![Vec::new()];
         let scope = Scope { map: frame.map.clone(), parent: frame.parent.clone() };
+        let mut count: u128 = 1;
         for s in &tr.select {
             let Some((lo, hi)) = self.range_of(&s.ty, &scope)? else {
                 return Err(self.err(
@@ -593,6 +597,18 @@ impl Elab {
                     "select",
                 ));
             };
+            count = count
+                .saturating_mul(u128::try_from(i128::from(hi) - i128::from(lo) + 1).unwrap_or(0));
+            if count > MAX_SELECT_EDGES {
+                return Err(self.err(
+                    "E0825",
+                    s.span,
+                    format!(
+                        "the selects of this edge range over more than {MAX_SELECT_EDGES} combinations of values"
+                    ),
+                    "too many values",
+                ));
+            }
             combos = combos
                 .iter()
                 .flat_map(|c| {

@@ -237,6 +237,11 @@ worst-case time by solving timed games of decreasing bounds and does not prune, 
 but not used: for a `g` that is a true lower bound the answer is the same.",
     },
     CodeInfo {
+        code: "E0825",
+        title: "an edge's selects range over too many values",
+        explanation: "tgac expands `select` into one edge per combination of the selected values (UPPAAL-TIGA enumerates them too). An edge whose selects range over more than 100,000 combinations (`select i : int[0, 1000000]`, or two selects of 1,000 values) is refused when the model is read, before any memory is spent on it: narrow the ranges, or replace the select by a variable the edge sets.",
+    },
+    CodeInfo {
         code: "E0822",
         title: "no queries for an UPPAAL model",
         explanation: "`tgac solve MODEL.xta` reads its queries from `MODEL.q` beside it or from \
