@@ -9,7 +9,7 @@
 
 use std::path::{Path, PathBuf};
 use std::process::Command;
-use tgac::fuzzing::{Target, run};
+use tgac::fuzzing::{GRAPHICAL_DIAGNOSTICS, Target, run, run_files};
 
 const ROOT: &str = env!("CARGO_MANIFEST_DIR");
 
@@ -63,6 +63,54 @@ fn seeds_replay_without_panics() {
             assert!(report.network && !report.errors, "{}: {:?}", path.display(), report.codes);
         }
     }
+}
+
+/// `run` gives the pdl and plan targets the rover domain parsed once a process:
+/// what it reports is what running the two files from their text reports, for the
+/// ui cases, the examples and a few broken inputs (run twice, so that the second
+/// run takes the tree made by the first).
+#[test]
+fn the_domain_parsed_once_reports_as_the_domain_parsed_again() {
+    let rover = std::fs::read(Path::new(ROOT).join("examples/rover/rover.ddl")).unwrap();
+    let mut inputs: Vec<(Target, Vec<u8>)> = Vec::new();
+    for dir in ["tests/ui", "examples/rover"] {
+        for path in files_in(&Path::new(ROOT).join(dir)) {
+            let target = match path.extension().and_then(|e| e.to_str()) {
+                Some("pdl") => Target::Pdl,
+                Some("tplan" | "plan") => Target::Plan,
+                _ => continue,
+            };
+            inputs.push((target, std::fs::read(&path).unwrap()));
+        }
+    }
+    for broken in ["PROBLEM p (DOMAIN rover) {", "PLAN q", "DOMAIN rover { }", "\u{ff}"] {
+        inputs.push((Target::Pdl, broken.as_bytes().to_vec()));
+        inputs.push((Target::Plan, broken.as_bytes().to_vec()));
+    }
+    assert!(inputs.len() > 10, "only {} inputs", inputs.len());
+    for (target, data) in &inputs {
+        let name = if *target == Target::Pdl { "fuzz.pdl" } else { "fuzz.tplan" };
+        let again = run_files(*target, &[("rover.ddl", &rover), (name, data)]);
+        assert_eq!(run(*target, data), again, "{}: {}", target.name(), String::from_utf8_lossy(data));
+        assert_eq!(run(*target, data), again);
+    }
+}
+
+/// Past the first `GRAPHICAL_DIAGNOSTICS` diagnostics of an input, the others are
+/// rendered in the plain form (and all as JSON): the rendering of 200 repeated
+/// names is far shorter than 200 graphical reports.
+#[test]
+fn only_the_first_diagnostics_are_rendered_graphically() {
+    let one = "A { token 1 { V [1, 2] [1, 2] } }\n";
+    let plan = |n: usize| format!("horizon = 100 plan {{ timelines {{\n{} }} }}", one.repeat(n));
+    let small = run(Target::Platinum, plan(GRAPHICAL_DIAGNOSTICS).as_bytes());
+    let big = run(Target::Platinum, plan(200).as_bytes());
+    assert!(small.diagnostics <= GRAPHICAL_DIAGNOSTICS, "{:?}", small.codes);
+    assert!(big.diagnostics >= small.diagnostics + 150, "{:?}", big.codes);
+    // Each further diagnostic costs its plain line and its JSON, not a graphical report.
+    let graphical_each = small.rendered / small.diagnostics;
+    let further_each = (big.rendered - small.rendered) / (big.diagnostics - small.diagnostics);
+    assert!(further_each < graphical_each, "{further_each} vs {graphical_each}");
 }
 
 /// The UPPAAL models of `tests/uppaal/` (an XTA with its `.q` after a NUL byte, as
