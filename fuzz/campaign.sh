@@ -38,13 +38,11 @@ for t in $targets; do
         run=(cargo +nightly fuzz run "$t" -s none "corpus/$t" --); fi
     start=$(date +%s)
     /usr/bin/time -f '%U %S %M' -o "logs/$t.time" nice -n "${NICE:-5}" "${run[@]}" \
-        -dict="$(dict_of "$t")" -jobs=1 -workers=1 -runs="$runs" -timeout=2 \
+        -dict="$(dict_of "$t")" -runs="$runs" -timeout=2 \
         -rss_limit_mb=2048 -max_len="$(max_len_of "$t")" -entropic=0 -print_final_stats=1 \
         -artifact_prefix="artifacts/$t/" ${SECONDS_EACH:+-max_total_time=$SECONDS_EACH} ${EXTRA:-} \
         >"logs/$t.log" 2>&1
     status=$?
-    # with -jobs, libFuzzer writes the job's own output to fuzz-0.log
-    if [ -f fuzz-0.log ]; then cat fuzz-0.log >>"logs/$t.log" && rm fuzz-0.log; fi
     done_line=$(grep -E '^Done [0-9]+ runs' "logs/$t.log" | tail -1)
     peak=$(grep -E 'stat::peak_rss_mb' "logs/$t.log" | tail -1 | awk '{print $2}')
     units=$(grep -E 'stat::number_of_executed_units' "logs/$t.log" | tail -1 | awk '{print $2}')
