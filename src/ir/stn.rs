@@ -256,7 +256,7 @@ impl Stn {
         let n_tokens = self.end_of.len();
         let from_zero = graph.dijkstra(Stn::ZERO, false);
         let to_zero = graph.dijkstra(Stn::ZERO, true);
-        let point = |p: PointId| Interval::new(to_zero[p].map_or(0, |d| -d), from_zero[p]);
+        let point = |p: PointId| Interval::new(to_zero[p].map_or(0, |d| d.saturating_neg()), from_zero[p]);
         let mut tight = Tightened {
             start: (0..n_tokens).map(|t| point(self.start_of[t])).collect(),
             end: (0..n_tokens).map(|t| point(self.end_of[t])).collect(),
@@ -264,7 +264,7 @@ impl Stn {
         };
         for t in 0..n_tokens {
             let (s, e) = (self.start_of[t], self.end_of[t]);
-            let lb = graph.distance(e, s).map_or(0, |d| -d);
+            let lb = graph.distance(e, s).map_or(0, |d| d.saturating_neg());
             tight.duration[t] = Interval::new(lb, graph.distance(s, e));
         }
         Ok(tight)
@@ -369,7 +369,9 @@ impl Graph {
         let mut forward = vec![Vec::new(); n];
         let mut backward = vec![Vec::new(); n];
         for e in edges {
-            let w = e.weight + potential[e.from] - potential[e.to];
+            // Saturating, as the potentials are: bounds near 2^63 (a duration of
+            // 5.7e18 in a plan of horizon 128) overflowed here.
+            let w = e.weight.saturating_add(potential[e.from]).saturating_sub(potential[e.to]);
             forward[e.from].push((e.to, w));
             backward[e.to].push((e.from, w));
         }
@@ -385,13 +387,13 @@ impl Graph {
         heap.push(Reverse((0i64, from)));
         while let Some(Reverse((d, u))) = heap.pop() {
             if u == to {
-                return Some(d - self.potential[from] + self.potential[to]);
+                return Some(d.saturating_sub(self.potential[from]).saturating_add(self.potential[to]));
             }
             if dist[u].is_some_and(|best| d > best) {
                 continue;
             }
             for &(v, w) in &self.forward[u] {
-                let nd = d + w;
+                let nd = d.saturating_add(w);
                 if dist[v].is_none_or(|best| nd < best) {
                     dist[v] = Some(nd);
                     heap.push(Reverse((nd, v)));
@@ -413,7 +415,7 @@ impl Graph {
                 continue;
             }
             for &(v, w) in &adj[u] {
-                let nd = d + w;
+                let nd = d.saturating_add(w);
                 if dist[v].is_none_or(|best| nd < best) {
                     dist[v] = Some(nd);
                     heap.push(Reverse((nd, v)));
@@ -424,7 +426,13 @@ impl Graph {
         dist.iter()
             .enumerate()
             .map(|(v, d)| {
-                d.map(|d| if reverse { d - p[v] + p[source] } else { d - p[source] + p[v] })
+                d.map(|d| {
+                    if reverse {
+                        d.saturating_sub(p[v]).saturating_add(p[source])
+                    } else {
+                        d.saturating_sub(p[source]).saturating_add(p[v])
+                    }
+                })
             })
             .collect()
     }
