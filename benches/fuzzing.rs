@@ -31,17 +31,25 @@ fn fuzz_inputs(c: &mut Criterion) {
     for target in Target::ALL {
         let inputs = seeds(target);
         if inputs.is_empty() {
-            println!("fuzzing/{}: no seeds in {} (run fuzz/seed.sh): skipped", target.name(), corpus_dir().display());
+            println!(
+                "fuzzing/{}: no seeds in {} (run fuzz/seed.sh): skipped",
+                target.name(),
+                corpus_dir().display()
+            );
             continue;
         }
         println!("fuzzing/{}: {} seeds (one iteration runs them all)", target.name(), inputs.len());
-        group.bench_with_input(BenchmarkId::new(target.name(), inputs.len()), &inputs, |b, inputs| {
-            b.iter(|| {
-                for data in inputs {
-                    black_box(run(target, data));
-                }
-            })
-        });
+        group.bench_with_input(
+            BenchmarkId::new(target.name(), inputs.len()),
+            &inputs,
+            |b, inputs| {
+                b.iter(|| {
+                    for data in inputs {
+                        black_box(run(target, data));
+                    }
+                })
+            },
+        );
     }
     group.finish();
 }

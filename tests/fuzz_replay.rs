@@ -91,7 +91,13 @@ fn the_domain_parsed_once_reports_as_the_domain_parsed_again() {
     for (target, data) in &inputs {
         let name = if *target == Target::Pdl { "fuzz.pdl" } else { "fuzz.tplan" };
         let again = run_files(*target, &[("rover.ddl", &rover), (name, data)]);
-        assert_eq!(run(*target, data), again, "{}: {}", target.name(), String::from_utf8_lossy(data));
+        assert_eq!(
+            run(*target, data),
+            again,
+            "{}: {}",
+            target.name(),
+            String::from_utf8_lossy(data)
+        );
         assert_eq!(run(*target, data), again);
     }
 }

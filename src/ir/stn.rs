@@ -256,7 +256,8 @@ impl Stn {
         let n_tokens = self.end_of.len();
         let from_zero = graph.dijkstra(Stn::ZERO, false);
         let to_zero = graph.dijkstra(Stn::ZERO, true);
-        let point = |p: PointId| Interval::new(to_zero[p].map_or(0, |d| d.saturating_neg()), from_zero[p]);
+        let point =
+            |p: PointId| Interval::new(to_zero[p].map_or(0, |d| d.saturating_neg()), from_zero[p]);
         let mut tight = Tightened {
             start: (0..n_tokens).map(|t| point(self.start_of[t])).collect(),
             end: (0..n_tokens).map(|t| point(self.end_of[t])).collect(),
@@ -387,7 +388,9 @@ impl Graph {
         heap.push(Reverse((0i64, from)));
         while let Some(Reverse((d, u))) = heap.pop() {
             if u == to {
-                return Some(d.saturating_sub(self.potential[from]).saturating_add(self.potential[to]));
+                return Some(
+                    d.saturating_sub(self.potential[from]).saturating_add(self.potential[to]),
+                );
             }
             if dist[u].is_some_and(|best| d > best) {
                 continue;
