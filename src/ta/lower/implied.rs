@@ -61,7 +61,10 @@ pub(super) fn shortest(n: usize, diffs: &[Diff]) -> Option<Vec<i64>> {
                 continue;
             }
             for j in 0..n {
-                let v = dik + d[k * n + j];
+                // Saturating: bounds near 2^63 (an END of 9.1e18 in a plan of
+                // horizon 29486) overflowed. A saturated path only looks longer than
+                // it is, so fewer bounds are found implied, never a wrong one.
+                let v = dik.saturating_add(d[k * n + j]);
                 if v < d[i * n + j] {
                     d[i * n + j] = v;
                 }
