@@ -335,15 +335,35 @@ impl Model {
     /// The smallest total of minimum durations of the values strictly between `from`
     /// and `to` on a path of transitions (0 when `to` follows `from` directly).
     pub fn gap_lower_bound(&self, sv: SvId, from: ValueId, to: ValueId) -> Option<i64> {
-        let values = &self.domain.state_vars[sv].values;
+        self.gap_bound(sv, from, to, false)
+    }
+
+    /// As [`Model::gap_lower_bound`] when nature takes its longest durations: a value
+    /// whose end nature decides counts with its maximum (the bound of the network
+    /// that keeps nature's durations at their maximum, [`super::search::Node::extremes`]).
+    pub fn gap_lower_bound_at_max(&self, sv: SvId, from: ValueId, to: ValueId) -> Option<i64> {
+        self.gap_bound(sv, from, to, true)
+    }
+
+    fn gap_bound(&self, sv: SvId, from: ValueId, to: ValueId, at_max: bool) -> Option<i64> {
+        let duration = |v: ValueId| {
+            let d = self.domain.state_vars[sv].values[v].duration;
+            let nature = self.nature.as_ref().is_some_and(|n| n[sv][v]);
+            match d.ub {
+                Some(u) if at_max && nature => u,
+                _ => d.lb,
+            }
+        };
+        let values: Vec<i64> =
+            (0..self.domain.state_vars[sv].values.len()).map(duration).collect();
         let mut dist = vec![i64::MAX; values.len()];
         let mut queue = std::collections::VecDeque::new();
         for t in &self.transitions[sv][from] {
             if t.to == to {
                 return Some(0);
             }
-            if dist[t.to] > values[t.to].duration.lb {
-                dist[t.to] = values[t.to].duration.lb;
+            if dist[t.to] > values[t.to] {
+                dist[t.to] = values[t.to];
                 queue.push_back(t.to);
             }
         }
@@ -353,7 +373,7 @@ impl Model {
                 if t.to == to {
                     best = Some(best.map_or(dist[v], |b| b.min(dist[v])));
                 } else {
-                    let d = dist[v] + values[t.to].duration.lb;
+                    let d = dist[v] + values[t.to];
                     if d < dist[t.to] {
                         dist[t.to] = d;
                         queue.push_back(t.to);

@@ -327,17 +327,29 @@ impl Node {
         let prev = pos.checked_sub(1).map(|p| seq[p]);
         let next = seq.get(pos).copied();
         if let Some(p) = prev {
-            let gap = m.gap_lower_bound(sv, self.toks[p].value, self.toks[t].value).ok_or(Fail)?;
-            let (e, s) = (self.toks[p].end, self.toks[t].start);
-            self.constrain(e, s, Interval::new(gap, None)).map_err(|_| Fail)?;
+            self.separate(m, p, t)?;
         }
         if let Some(n) = next {
-            let gap = m.gap_lower_bound(sv, self.toks[t].value, self.toks[n].value).ok_or(Fail)?;
-            let (e, s) = (self.toks[t].end, self.toks[n].start);
-            self.constrain(e, s, Interval::new(gap, None)).map_err(|_| Fail)?;
+            self.separate(m, t, n)?;
         }
         self.seqs[sv].insert(pos, t);
         self.toks[t].placed = true;
+        Ok(())
+    }
+
+    /// `a` before `b` on their timeline, at least the cheap lower bound of the path of
+    /// transitions between their values apart: its minimum durations in the network and
+    /// in the copy with nature at its minimum, nature's maximum durations in the copy
+    /// with nature at its maximum (where nature's values on the path last their longest).
+    fn separate(&mut self, m: &Model, a: usize, b: usize) -> Result<(), Fail> {
+        let (sv, va, vb) = (self.toks[a].sv, self.toks[a].value, self.toks[b].value);
+        let gap = m.gap_lower_bound(sv, va, vb).ok_or(Fail)?;
+        let (e, s) = (self.toks[a].end, self.toks[b].start);
+        self.constrain(e, s, Interval::new(gap, None)).map_err(|_| Fail)?;
+        if let Some(x) = self.extremes.first_mut() {
+            let gap = m.gap_lower_bound_at_max(sv, va, vb).ok_or(Fail)?;
+            x.constrain(e, s, Interval::new(gap, None)).map_err(|_| Fail)?;
+        }
         Ok(())
     }
 
