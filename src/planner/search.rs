@@ -3,12 +3,13 @@
 //! taken in a fixed order — a synchronization being instantiated (bind its next
 //! token variable), a token not yet on its timeline (scheduling: unify a goal with a
 //! token, or insert the token at a free place; done as soon as a token is made, so
-//! that the network knows its place before other choices), a token whose
-//! synchronization is pending (choose a body), then the gaps of the timelines (the head, between two tokens, the
-//! tail: a direct transition or a path of transitions). Every resolver is applied to a
+//! that the network knows its place before other choices), then, earliest first, a
+//! token whose synchronization is pending (choose a body) or a gap between two tokens
+//! of a timeline (a direct transition or a path of transitions), and last the head
+//! and the tail of each timeline. Every resolver is applied to a
 //! copy of the node; a copy whose network or store becomes inconsistent is pruned.
 //! The search is a depth-first backtracking over the resolvers, ordered by the
-//! heuristics of [`order`].
+//! heuristics of `Search::children` in the planner's module.
 
 use super::model::{Model, PCons, PTerm, Scope};
 use super::params::{Params, Var};
@@ -353,7 +354,13 @@ impl Node {
         Ok(())
     }
 
-    /// The first flaw, in the order of the module's documentation.
+    /// The first flaw, in the order of the module's documentation: the pending
+    /// synchronizations and the gaps between two tokens of a timeline are taken
+    /// together, earliest first (a synchronization at its trigger's earliest start, a
+    /// gap at the earliest end of the token before it; a synchronization first on a
+    /// tie), so that the transitions and synchronizations of the first part of the plan
+    /// tighten the network before any choice about a later part is made; the heads
+    /// and tails of the timelines come last, earliest first.
     pub fn next_flaw(&self) -> Option<Flaw> {
         if let Some(w) = &self.work {
             return Some(Flaw::Bind(w.trigger));
@@ -362,30 +369,34 @@ impl Node {
         if let Some((i, _)) = self.toks.iter().enumerate().find(|(_, t)| live(t) && !t.placed) {
             return Some(Flaw::Schedule(i));
         }
-        if let Some((i, _)) =
-            self.toks.iter().enumerate().find(|(_, t)| live(t) && t.placed && !t.synced)
-        {
-            return Some(Flaw::Sync(i));
-        }
         let mut best: Option<(i64, Flaw)> = None;
-        let mut consider = |time: i64, f: Flaw| {
+        let consider = |best: &mut Option<(i64, Flaw)>, time: i64, f: Flaw| {
             if best.is_none_or(|(b, _)| time < b) {
-                best = Some((time, f));
+                *best = Some((time, f));
             }
         };
-        for (sv, seq) in self.seqs.iter().enumerate() {
-            let Some(&first) = seq.first() else { continue };
-            if !self.head_done[sv] {
-                consider(self.stn.bounds(self.toks[first].start).lb, Flaw::Head(sv));
+        for (i, t) in self.toks.iter().enumerate() {
+            if live(&t) && t.placed && !t.synced {
+                consider(&mut best, self.stn.bounds(t.start).lb, Flaw::Sync(i));
             }
-            for (i, &a) in seq.iter().enumerate().take(seq.len() - 1) {
+        }
+        for (sv, seq) in self.seqs.iter().enumerate() {
+            for (i, &a) in seq.iter().enumerate().take(seq.len().saturating_sub(1)) {
                 if !self.toks[a].meets_next {
-                    consider(self.stn.bounds(self.toks[a].end).lb, Flaw::Gap(sv, i));
+                    consider(&mut best, self.stn.bounds(self.toks[a].end).lb, Flaw::Gap(sv, i));
                 }
             }
+        }
+        if best.is_some() {
+            return best.map(|(_, f)| f);
+        }
+        for (sv, seq) in self.seqs.iter().enumerate() {
+            let (Some(&first), Some(&last)) = (seq.first(), seq.last()) else { continue };
+            if !self.head_done[sv] {
+                consider(&mut best, self.stn.bounds(self.toks[first].start).lb, Flaw::Head(sv));
+            }
             if !self.tail_done[sv] {
-                let last = *seq.last().expect("non-empty");
-                consider(self.stn.bounds(self.toks[last].end).lb, Flaw::Tail(sv));
+                consider(&mut best, self.stn.bounds(self.toks[last].end).lb, Flaw::Tail(sv));
             }
         }
         best.map(|(_, f)| f)
