@@ -214,3 +214,28 @@ fn every_goac_cell_plans_or_is_refused_with_its_reason() {
     assert_eq!(n, 72, "every cell of the grid has a line");
     assert!(failures.is_empty(), "{failures:#?}");
 }
+
+/// The cheap lower bound between two tokens of a timeline (`At` … `At`: one `GoingTo`):
+/// the minimum durations of the values between them, and in the copy of the network
+/// with nature at its maximum, nature's longest (the rover's `<u> GoingTo` [10, 30]).
+#[test]
+fn the_gap_bound_counts_natures_longest_durations_where_nature_is_at_its_maximum() {
+    let read = |p: &str| {
+        let path = format!("{ROOT}/{p}");
+        let text = std::fs::read_to_string(&path).unwrap();
+        (path, text)
+    };
+    let (d, p) = (read("examples/rover/rover.ddl"), read("examples/rover/rover_1p1w.pdl"));
+    let mut m = tgac::bench::run::prepare((&d.0, &d.1), (&p.0, &p.1)).unwrap().model;
+    let sv = m.domain.find_sv("RobotBase.robot_base").unwrap();
+    let s = &m.domain.state_vars[sv];
+    let (at, going) = (s.find_value("At").unwrap(), s.find_value("GoingTo").unwrap());
+    let dur = s.values[going].duration;
+    assert_eq!((dur.lb, dur.ub), (10, Some(30)));
+    // consistency only: nature has no maximum to take
+    assert_eq!(m.gap_lower_bound_at_max(sv, at, at), Some(10));
+    m.set_nature(&[]);
+    assert_eq!(m.gap_lower_bound(sv, at, at), Some(10));
+    assert_eq!(m.gap_lower_bound_at_max(sv, at, at), Some(30));
+    assert_eq!(m.gap_lower_bound_at_max(sv, at, going), Some(0));
+}
