@@ -354,8 +354,7 @@ impl Model {
                 _ => d.lb,
             }
         };
-        let values: Vec<i64> =
-            (0..self.domain.state_vars[sv].values.len()).map(duration).collect();
+        let values: Vec<i64> = (0..self.domain.state_vars[sv].values.len()).map(duration).collect();
         let mut dist = vec![i64::MAX; values.len()];
         let mut queue = std::collections::VecDeque::new();
         for t in &self.transitions[sv][from] {
