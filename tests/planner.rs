@@ -193,6 +193,8 @@ fn every_goac_cell_plans_or_is_refused_with_its_reason() {
         let got = match &outcome.plan {
             Some(planned) => {
                 assert_eq!(planned.executable, tgac::planner::Executable::Controllable, "{spec}");
+                // no move to where the robot already is, no pointing it already has
+                assert_eq!(outcome.stats.detours, 0, "{spec}");
                 let back = tgac::bench::run::reread(&planned.plan, (&d.0, &d.1));
                 assert!(back.is_ok(), "{spec}: {:?}", back.err());
                 "planned".to_string()

@@ -58,6 +58,9 @@ pub struct Stats {
     pub dc_seconds: f64,
     /// Bound tightenings of the temporal network.
     pub propagations: u64,
+    /// Needless tokens of the plan returned (`output::detours`: a move to where the
+    /// robot already is); least commitment keeps it at 0 on the GOAC grid.
+    pub detours: u64,
     pub seconds: f64,
 }
 
@@ -508,6 +511,7 @@ impl Search<'_, '_, '_> {
         let nature =
             |sv: usize, v: usize| !crate::ta::lower::value_controllable(&m.domain, sv, v, &opts);
         let plan = output::write(m, node, &self.opts.name, &nature);
+        self.stats.detours = output::detours(m, node) as u64;
         if self.opts.accept_uncontrollable {
             return Ok(Some(Planned { plan, executable: Executable::NotChecked }));
         }

@@ -150,3 +150,29 @@ fn remap(r: &ir::Relation, index: &[usize]) -> Option<ir::Relation> {
     }
     Some(r)
 }
+
+/// Needless tokens of a complete plan: on a planned timeline, a token between two tokens
+/// of the same value and parameters that neither the problem nor any relation but a
+/// transition's `MEETS` asks for: a move to where the robot already is, a pointing it
+/// already has.
+pub fn detours(m: &Model, node: &Node) -> usize {
+    let mut required: Vec<bool> = node.toks.iter().map(|t| t.element.is_some()).collect();
+    for r in node.relations.iter().filter(|r| r.name != "MEETS") {
+        if let Some(t) = r.target {
+            required[node.rep(t)] = true;
+        }
+    }
+    let same = |a: usize, b: usize| {
+        let (a, b) = (&node.toks[a], &node.toks[b]);
+        a.value == b.value
+            && a.params.iter().zip(&b.params).all(|(x, y)| {
+                node.params.find(*x) == node.params.find(*y)
+                    || node.params.value(*x).is_some_and(|v| node.params.value(*y) == Some(v))
+            })
+    };
+    (0..node.seqs.len())
+        .filter(|&sv| !m.domain.state_vars[sv].external)
+        .flat_map(|sv| node.seqs[sv].windows(3))
+        .filter(|w| same(w[0], w[2]) && !required[w[1]])
+        .count()
+}
