@@ -442,6 +442,7 @@ fn release_domain(rest_lb: i64) -> tgac::ir::Domain {
             sv("Clock", "tick", false, &[V("Idle", iv(0, INF), true, &[])]),
         ],
         syncs: Vec::new(),
+        par_types: Vec::new(),
         origin: o("Release"),
     }
 }
@@ -556,6 +557,7 @@ fn uncontrollable_names_may_be_qualified() {
         horizon: 20,
         state_vars: vec![go("A", "a"), go("B", "b")],
         syncs: Vec::new(),
+        par_types: Vec::new(),
         origin: o("Two"),
     };
     let tl = |name: &str| {

@@ -152,6 +152,7 @@ fn goac(flex: i64, uncontrollable: bool) -> Domain {
             ),
         ],
         syncs: Vec::new(),
+        par_types: Vec::new(),
         origin: Origin::generated("GOAC"),
     }
 }
@@ -193,6 +194,7 @@ fn satellite() -> Domain {
             ),
         ],
         syncs: Vec::new(),
+        par_types: Vec::new(),
         origin: Origin::generated("satellite"),
     }
 }

@@ -74,10 +74,35 @@ pub struct Domain {
     pub horizon: i64,
     pub state_vars: Vec<StateVar>,
     pub syncs: Vec<Synchronization>,
+    /// The parameter types (`PAR_TYPE`), which [`Value::params`] name.
+    #[serde(default)]
+    pub par_types: Vec<ParType>,
     pub origin: Origin,
 }
 
+/// `PAR_TYPE NumericParameterType name = [lo, hi];` or
+/// `PAR_TYPE EnumerationParameterType name = { A, B };`.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct ParType {
+    pub name: String,
+    pub kind: ParDomain,
+}
+
+/// The values of a parameter type.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum ParDomain {
+    /// An integer range; `None` is `-INF` (`lo`) or `+INF` (`hi`).
+    Numeric { lo: Option<i64>, hi: Option<i64> },
+    /// The literals, in the declared order (a literal's index is its code).
+    Enumeration(Vec<String>),
+}
+
 impl Domain {
+    /// A parameter type by name.
+    pub fn par_type(&self, name: &str) -> Option<&ParType> {
+        self.par_types.iter().find(|p| p.name == name)
+    }
+
     /// Finds a state variable by `Component.timeline`, by component or by timeline
     /// name (PLATINUm plans name timelines by component).
     pub fn find_sv(&self, name: &str) -> Option<SvId> {

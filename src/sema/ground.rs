@@ -51,9 +51,20 @@ pub fn lower_domain(hir: &DomainHir) -> (Option<ir::Domain>, Vec<Diagnostic>) {
         horizon: hir.horizon,
         state_vars: svs,
         syncs,
+        par_types: hir.par_types.iter().map(par_type).collect(),
         origin: Origin::new(hir.span, format!("domain {}", hir.name)),
     };
     (Some(domain), diags)
+}
+
+fn par_type(p: &super::hir::ParTypeH) -> ir::ParType {
+    use super::hir::ParKind;
+    let finite = |v: i64| (v != i64::MIN && v != i64::MAX).then_some(v);
+    let kind = match &p.kind {
+        ParKind::Numeric { lo, hi } => ir::ParDomain::Numeric { lo: finite(*lo), hi: finite(*hi) },
+        ParKind::Enumeration(lits) => ir::ParDomain::Enumeration(lits.clone()),
+    };
+    ir::ParType { name: p.name.clone(), kind }
 }
 
 fn diagnostics_have_errors(d: &[Diagnostic]) -> bool {

@@ -19,7 +19,9 @@
 //! both); nature's values have a finite duration; observed tokens are given as
 //! above; every synchronization a token triggers has a body that the network
 //! implies, with targets among the plan's tokens (the shortest paths of the network
-//! bound each of the body's point constraints).
+//! bound each of the body's point constraints); no synchronization constrains
+//! parameters that the plan leaves open beyond equalities (the paper encoding makes
+//! them variables that the controller chooses, `ta::lower::paper`'s `params`).
 
 use super::{Network, Point};
 use crate::diagnostic::Diagnostic;
@@ -53,6 +55,7 @@ pub fn recognise(
     if b.reasons.is_empty() {
         b.check_syncs(&rec.network);
     }
+    b.check_open_parameters(opts);
     if b.reasons.is_empty() { Ok(rec) } else { Err(vec![b.diagnostic()]) }
 }
 
@@ -268,6 +271,24 @@ impl Builder<'_> {
                     ));
                 }
             }
+        }
+    }
+
+    /// Parameters the plan leaves open and the synchronizations constrain beyond
+    /// equalities: the controller chooses them before execution (the paper
+    /// encoding's `Parameters` automaton), which no STNU expresses.
+    fn check_open_parameters(&mut self, opts: &crate::ta::lower::Options) {
+        if !self.domain.syncs.iter().flat_map(|s| &s.bodies).any(|b| !b.constraints.is_empty()) {
+            return;
+        }
+        for o in crate::ta::lower::paper::open_parameter_checks(self.domain, self.plan, opts) {
+            self.reasons.push((
+                Origin { span: o.span, what: o.what.clone() },
+                format!(
+                    "{}: this parameter constraint reads parameters the plan leaves open, which the controller must choose; an STNU has no parameters",
+                    o.what
+                ),
+            ));
         }
     }
 

@@ -149,6 +149,7 @@ pub fn stnu_domain() -> Domain {
             ),
         ],
         syncs: Vec::new(),
+        par_types: Vec::new(),
         origin: o("Stnu"),
     }
 }

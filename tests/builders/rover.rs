@@ -140,6 +140,7 @@ pub fn rover_domain() -> Domain {
         horizon: 1000,
         state_vars,
         syncs,
+        par_types: Vec::new(),
         origin: o("Rover"),
     }
 }

@@ -87,6 +87,7 @@ pub fn domain_of_plan(plan: &Plan, opts: &Options) -> (Domain, Resolution, Vec<D
         horizon: plan.horizon,
         state_vars,
         syncs: Vec::new(),
+        par_types: Vec::new(),
         origin: plan.origin.clone(),
     };
     (domain, res, diags)

@@ -29,6 +29,7 @@ use std::collections::BTreeMap;
 
 mod alone;
 mod observer;
+mod params;
 mod syncs;
 
 /// A condition that must hold when event `at` happens: `since` happened at least `gap` before.
@@ -81,6 +82,10 @@ struct Lowering<'a> {
     /// Synchronizations that no choice of the plan's tokens meets: an unguarded
     /// Observer edge to `ERR` each (see `syncs`).
     broken: Vec<Origin>,
+    /// The open parameters that constraints read, chosen by the controller, and the
+    /// constraints the Observer checks on them (see `params`).
+    param_vars: Vec<params::ParamVar>,
+    param_guards: Vec<params::ParamGuard>,
     lower_bounds: Vec<LowerBound>,
     deadlines: Vec<Deadline>,
     event_clock: BTreeMap<Event, ClockId>,
@@ -105,6 +110,23 @@ pub fn lower_alone(plan: &Plan, opts: &Options) -> (Option<Network>, Vec<Diagnos
         return (None, diags);
     }
     lower_resolved(&domain, plan, res, diags, opts)
+}
+
+/// The parameter constraints that the Observer of `plan`'s paper encoding checks on
+/// parameters the plan leaves open (the controller chooses them: `Parameters`); empty
+/// when the plan cannot be lowered.
+pub fn open_parameter_checks(domain: &Domain, plan: &Plan, opts: &Options) -> Vec<Origin> {
+    let (res, diags) = resolve(domain, plan, opts);
+    let Some(res) = res.filter(|_| !crate::diagnostic::has_errors(&diags)) else {
+        return Vec::new();
+    };
+    let mut l = Lowering::new(domain, plan, res, opts);
+    l.check_transitions();
+    if crate::diagnostic::has_errors(&l.diags) {
+        return Vec::new();
+    }
+    l.build();
+    l.parameter_guards()
 }
 
 fn lower_resolved(
@@ -158,6 +180,8 @@ impl<'a> Lowering<'a> {
             release: BTreeMap::new(),
             violation: None,
             broken: Vec::new(),
+            param_vars: Vec::new(),
+            param_guards: Vec::new(),
             lower_bounds: Vec::new(),
             deadlines: Vec::new(),
             event_clock: BTreeMap::new(),
@@ -224,6 +248,7 @@ impl<'a> Lowering<'a> {
             self.plan_edges(tl);
         }
         self.state_vars();
+        self.parameters();
         self.observer();
     }
 

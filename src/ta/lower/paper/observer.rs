@@ -39,6 +39,7 @@ impl<'a> Lowering<'a> {
             edges.push(e);
         }
         self.value_deadlines(ok, err, &mut edges);
+        self.parameter_checks(ok, err, &mut edges);
         // the domain's synchronizations are requirements (`syncs`), except those that
         // no choice of tokens meets
         for o in &self.broken {

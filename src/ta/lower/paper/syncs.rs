@@ -9,7 +9,9 @@
 //!
 //! 1. parameters are compared at once where the plan fixes them (a candidate whose
 //!    constraints fail is no candidate); equalities on parameters the plan leaves open
-//!    are collected and solved for the whole plan at the end ([`Slots`]);
+//!    are collected and solved for the whole plan at the end ([`Slots`]); any other
+//!    constraint that reads an open parameter stays with the candidate, to be checked
+//!    by the Observer on the parameter variables the controller chooses (`params`);
 //! 2. a candidate whose point constraints contradict the *good-run network* (every
 //!    constraint that holds in a run where the Observer stays in `OK`: token bounds,
 //!    enforced domain durations, the plan's relations) can never hold and is dropped;
@@ -19,7 +21,8 @@
 //! 4. otherwise, if exactly one candidate is left, its point constraints become
 //!    requirements, checked exactly as the plan's relations are (deadline edges of the
 //!    Observer, lower bounds at the moves, nature's moves split into good and violating
-//!    edges); if none is left, the synchronization fails in every run and the Observer
+//!    edges), and its constraints on open parameters become Observer guards (also when
+//!    the one candidate left is implied but for its parameters); if none is left, the synchronization fails in every run and the Observer
 //!    gets an unguarded edge to `ERR` (W0520); if several are left, the disjunction is
 //!    not encoded and the build fails (E0520).
 //!
@@ -41,14 +44,32 @@ const INF: i64 = i64::MAX / 4;
 /// Candidates examined per trigger token and body before giving up (E0523).
 const MAX_CANDIDATES: usize = 4096;
 
-/// A parameter slot: argument `i` of global token `g`.
-type Slot = (usize, usize);
+/// A parameter slot: argument `i` of global token `g` (or of a new token after the
+/// plan, numbered past the plan's tokens, see [`param_check`]).
+pub(super) type Slot = (usize, usize);
 
 /// What one choice of targets asks of the parameters the plan leaves open.
 #[derive(Clone, Debug, Default)]
-struct SlotNeeds {
-    same: Vec<(Slot, Slot)>,
-    value: Vec<(Slot, String)>,
+pub(super) struct SlotNeeds {
+    pub(super) same: Vec<(Slot, Slot)>,
+    pub(super) value: Vec<(Slot, String)>,
+    /// Constraints other than equalities that read open parameters.
+    pub(super) checks: Vec<OpenCheck>,
+    /// The parameter slots of new tokens after the plan: their type and a name.
+    pub(super) fresh: Vec<(Slot, String, String)>,
+}
+
+/// A constraint of a body that reads parameters the plan leaves open, its variables
+/// resolved to slots or constants: the Observer checks it (`params`).
+#[derive(Clone, Debug)]
+pub(super) struct OpenCheck {
+    pub(super) terms: Vec<(i64, Term)>,
+    pub(super) symbols: Vec<(i64, String)>,
+    pub(super) constant: i64,
+    pub(super) op: ParamOp,
+    /// The trigger token (global index): the check happens when it starts.
+    pub(super) trigger: usize,
+    pub(super) origin: Origin,
 }
 
 /// A choice of target tokens for one trigger token and body.
@@ -60,14 +81,16 @@ struct Candidate {
     /// projected out).
     diffs: Vec<(Diff, Origin)>,
     needs: SlotNeeds,
+    /// The good-run network implies the candidate's point constraints.
+    implied: bool,
 }
 
 /// Why a choice of targets is no candidate, or what it needs.
 enum ParamCheck {
     Holds(SlotNeeds),
     Fails,
-    /// A constraint other than an equality reads a parameter the plan leaves open.
-    Open(Origin),
+    /// A constraint that cannot be checked (it names a variable that is no argument).
+    Unencodable(Origin, String),
 }
 
 impl<'a> Lowering<'a> {
@@ -79,7 +102,7 @@ impl<'a> Lowering<'a> {
         let params = self.token_params();
         let mut open_needs = SlotNeeds::default();
         let domain = self.domain;
-        for s in &domain.syncs {
+        for (si, s) in domain.syncs.iter().enumerate() {
             for (tl, t) in self.plan.timelines.iter().enumerate() {
                 if self.res.timeline_sv[tl] != s.sv {
                     continue;
@@ -87,7 +110,7 @@ impl<'a> Lowering<'a> {
                 for k in 0..t.tokens.len() {
                     let g = self.plan.token_index(tl, k);
                     if self.res.token_value[g] == Some(s.value) {
-                        self.sync_on(s, g, &params, &closure, &mut open_needs);
+                        self.sync_on((si, s), g, &params, &closure, &mut open_needs);
                     }
                 }
             }
@@ -98,7 +121,7 @@ impl<'a> Lowering<'a> {
     /// The synchronization `s` on trigger token `g`.
     fn sync_on(
         &mut self,
-        s: &Synchronization,
+        (si, s): (usize, &Synchronization),
         g: usize,
         params: &[Vec<Option<String>>],
         closure: &[i64],
@@ -110,8 +133,9 @@ impl<'a> Lowering<'a> {
         let trigger = &plan.tokens().nth(g).expect("token").1.id;
         let mut left: Vec<Candidate> = Vec::new();
         let mut unplanned = None;
-        let mut open: Option<Origin> = None;
+        let mut unencodable: Option<(Origin, String)> = None;
         for b in &s.bodies {
+            let types = self.arg_types(g, b);
             let Some(lists) = self.target_lists(b, g) else {
                 unplanned = unplanned.or(Some(b));
                 continue;
@@ -130,32 +154,37 @@ impl<'a> Lowering<'a> {
                 if !consistent(n, closure, &plain) {
                     continue;
                 }
-                let needs = match param_check(b, g, &targets, params) {
+                let fresh = (ntok + si * ntok + g) * 64;
+                let needs = match param_check(b, (g, fresh), &targets, params, &types) {
                     ParamCheck::Holds(needs) => needs,
                     ParamCheck::Fails => continue,
-                    ParamCheck::Open(origin) => {
+                    ParamCheck::Unencodable(origin, why) => {
                         // decided only if another choice is implied (below)
-                        open = open.or(Some(origin));
+                        unencodable = unencodable.or(Some((origin, why)));
                         continue;
                     }
                 };
-                let c = Candidate { targets, diffs, needs };
-                if plain.iter().all(|&(x, y, w)| closure[x * n + y] <= w) {
+                let mut needs = needs;
+                for c in &mut needs.checks {
+                    let what = format!("{} on token {trigger}: `{}`", s.origin.what, c.origin.what);
+                    c.origin.what = what;
+                }
+                let implied = plain.iter().all(|&(x, y, w)| closure[x * n + y] <= w);
+                let c = Candidate { targets, diffs, needs, implied };
+                if implied && c.needs.checks.is_empty() {
                     extend_needs(open_needs, c.needs);
                     return;
                 }
                 left.push(c);
             }
         }
-        if let Some(origin) = open {
+        if let Some((origin, why)) = unencodable {
             let d = Diagnostic::error(
                 "E0522",
-                format!(
-                    "this constraint reads a parameter that the plan leaves open (token `{trigger}` or its targets)"
-                ),
+                format!("this parameter constraint cannot be encoded (token `{trigger}`): {why}"),
             )
-            .help("only equalities on open parameters are solved; give the parameters in the plan");
-            self.diags.push(at(d, &origin, "open parameter"));
+            .help("give the parameters in the plan");
+            self.diags.push(at(d, &origin, "not encoded"));
             return;
         }
         let mut left = without_stronger(left);
@@ -163,6 +192,9 @@ impl<'a> Lowering<'a> {
             1 => {
                 let c = left.pop().expect("one");
                 extend_needs(open_needs, c.needs);
+                if c.implied {
+                    return;
+                }
                 for ((x, y, w), origin) in c.diffs {
                     let (x, y) = (self.event_of_node(x), self.event_of_node(y));
                     self.difference(x, y, w, origin);
@@ -254,6 +286,17 @@ impl<'a> Lowering<'a> {
             lists.push(list);
         }
         Some(lists)
+    }
+
+    /// The parameter types of the trigger `g`'s value (first) and of each target's
+    /// value of body `b`, by name.
+    fn arg_types(&self, g: usize, b: &SyncBody) -> Vec<Vec<String>> {
+        let (tl, _) = self.plan.token_at(g).expect("token");
+        let trigger = self.res.token_value[g].map(|v| self.sv(tl).values[v].params.clone());
+        let svs = &self.domain.state_vars;
+        std::iter::once(trigger.unwrap_or_default())
+            .chain(b.targets.iter().map(|t| svs[t.sv].values[t.value].params.clone()))
+            .collect()
     }
 
     /// The ground parameters of each token, `None` where the plan leaves one open.
@@ -428,40 +471,6 @@ impl<'a> Lowering<'a> {
             Event::End { tl, k } => 1 + self.plan.token_index(tl, k),
         }
     }
-
-    /// The equalities that the chosen targets ask of open parameters, solved for the
-    /// whole plan: the planner chooses open parameters once, before execution, so one
-    /// consistent choice is all the controller needs; none is E0524.
-    fn solve_open_parameters(&mut self, needs: &SlotNeeds, params: &[Vec<Option<String>>]) {
-        let mut slots = Slots::default();
-        for (g, ps) in params.iter().enumerate() {
-            for (i, p) in ps.iter().enumerate() {
-                if let Some(v) = p {
-                    slots.fix((g, i), v);
-                }
-            }
-        }
-        for (a, b) in &needs.same {
-            slots.union(*a, *b);
-        }
-        for (a, v) in &needs.value {
-            slots.fix(*a, v);
-        }
-        if let Some((slot, x, y)) = slots.conflict {
-            let plan = self.plan;
-            let Some((_, id)) = plan.tokens().nth(slot.0) else { return };
-            let d = Diagnostic::error(
-                "E0524",
-                format!(
-                    "the synchronizations need parameter {} of token `{}` to be both `{x}` and `{y}`",
-                    slot.1 + 1,
-                    id.id
-                ),
-            )
-            .help("the plan leaves the parameter open, and no choice of it meets every synchronization");
-            self.diags.push(at(d, &id.origin, "open parameter"));
-        }
-    }
 }
 
 /// Drops the candidates that imply another one (each of whose constraints is at
@@ -472,6 +481,7 @@ fn without_stronger(cands: Vec<Candidate>) -> Vec<Candidate> {
     let implies = |b: &Candidate, a: &Candidate| {
         a.needs.same.is_empty()
             && a.needs.value.is_empty()
+            && a.needs.checks.is_empty()
             && a.diffs.iter().all(|((x, y, w), _)| {
                 b.diffs.iter().any(|((bx, by, bw), _)| bx == x && by == y && bw <= w)
             })
@@ -502,6 +512,8 @@ fn product(lists: &[Vec<usize>]) -> Vec<Vec<usize>> {
 fn extend_needs(into: &mut SlotNeeds, from: SlotNeeds) {
     into.same.extend(from.same);
     into.value.extend(from.value);
+    into.checks.extend(from.checks);
+    into.fresh.extend(from.fresh);
 }
 
 /// Fourier–Motzkin elimination of node `v` from difference constraints: every
@@ -529,18 +541,22 @@ fn eliminate(v: usize, diffs: Vec<(Diff, Origin)>) -> Option<Vec<(Diff, Origin)>
 /// A term of a body's parameters: a variable's class, resolved to a plan slot or a
 /// constant.
 #[derive(Clone, Debug, PartialEq)]
-enum Term {
+pub(super) enum Term {
     Slot(Slot),
     Const(String),
 }
 
 /// The body's constraints on the parameters of trigger `g` and `targets`: compared
-/// where the plan fixes the parameters; equalities on open ones returned as needs.
+/// where the plan fixes the parameters; equalities on open ones returned as needs,
+/// the other constraints on open ones as checks. `types[j][i]` is the type of
+/// argument `i` of the trigger (`j = 0`) or of target `j - 1`; the arguments of a new
+/// token after the plan (target `j - 1`) are slots `(fresh + j, i)`.
 fn param_check(
     b: &SyncBody,
-    g: usize,
+    (g, fresh): (usize, usize),
     targets: &[usize],
     params: &[Vec<Option<String>>],
+    types: &[Vec<String>],
 ) -> ParamCheck {
     // each variable of the body stands for the slots it is an argument of and the
     // constants it is bound to
@@ -548,6 +564,7 @@ fn param_check(
     let args = std::iter::once((g, &b.trigger_args))
         .chain(targets.iter().zip(&b.targets).map(|(&h, t)| (h, &t.args)));
     let mut equal: Vec<(Term, Term)> = Vec::new();
+    let mut new_slots = Vec::new();
     for (j, (tok, list)) in args.enumerate() {
         for (i, a) in list.iter().enumerate() {
             let slot = match params.get(tok).map(|p| p.get(i)) {
@@ -555,7 +572,12 @@ fn param_check(
                 Some(Some(None)) => Term::Slot((tok, i)),
                 Some(None) => continue,
                 // a new token after the plan: its parameters are its own, free
-                None => Term::Slot((usize::MAX / 2 + g * 64 + j, i)),
+                None => {
+                    let ty = types.get(j).and_then(|t| t.get(i)).cloned().unwrap_or_default();
+                    let name = format!("{}_{}", b.targets[j - 1].var, i + 1);
+                    new_slots.push(((fresh + j, i), ty, name));
+                    Term::Slot((fresh + j, i))
+                }
             };
             match a {
                 ParamArg::Var { name, binding } => {
@@ -588,7 +610,7 @@ fn param_check(
             None => others.push(c),
         }
     }
-    let mut needs = SlotNeeds::default();
+    let mut needs = SlotNeeds { fresh: new_slots, ..SlotNeeds::default() };
     for (x, y) in equal {
         match (x, y) {
             (Term::Const(a), Term::Const(b)) => {
@@ -623,7 +645,24 @@ fn param_check(
         match evaluate(c, &value) {
             Some(true) => {}
             Some(false) => return ParamCheck::Fails,
-            None => return ParamCheck::Open(c.origin.clone()),
+            None => {
+                let mut terms = Vec::new();
+                for (k, name) in &c.terms {
+                    let Some(t) = vars.get(name.as_str()).and_then(|t| t.first()) else {
+                        let why = format!("`?{name}` is no argument of the values here");
+                        return ParamCheck::Unencodable(c.origin.clone(), why);
+                    };
+                    terms.push((*k, t.clone()));
+                }
+                needs.checks.push(OpenCheck {
+                    terms,
+                    symbols: c.symbols.clone(),
+                    constant: c.constant,
+                    op: c.op,
+                    trigger: g,
+                    origin: Origin { span: c.origin.span, what: super::params::constraint_text(c) },
+                });
+            }
         }
     }
     ParamCheck::Holds(needs)
@@ -650,7 +689,7 @@ fn simple_equality(c: &ParamConstraint) -> Option<(&str, Side<'_>)> {
 }
 
 /// Numbers compare as numbers (`05` is `5`), names as written.
-fn same_constant(a: &str, b: &str) -> bool {
+pub(super) fn same_constant(a: &str, b: &str) -> bool {
     match (a.parse::<i64>(), b.parse::<i64>()) {
         (Ok(x), Ok(y)) => x == y,
         _ => a == b,
@@ -659,7 +698,7 @@ fn same_constant(a: &str, b: &str) -> bool {
 
 /// The truth of a constraint once every variable it reads has a value; `None` when
 /// one is open.
-fn evaluate(c: &ParamConstraint, value: &dyn Fn(&str) -> Option<String>) -> Option<bool> {
+pub(super) fn evaluate(c: &ParamConstraint, value: &dyn Fn(&str) -> Option<String>) -> Option<bool> {
     let mut values = Vec::new();
     for (_, v) in &c.terms {
         values.push(value(v)?);
@@ -691,14 +730,14 @@ fn evaluate(c: &ParamConstraint, value: &dyn Fn(&str) -> Option<String>) -> Opti
 
 /// Union-find over parameter slots, each class with at most one constant.
 #[derive(Default)]
-struct Slots {
+pub(super) struct Slots {
     parent: BTreeMap<Slot, Slot>,
     value: BTreeMap<Slot, String>,
-    conflict: Option<(Slot, String, String)>,
+    pub(super) conflict: Option<(Slot, String, String)>,
 }
 
 impl Slots {
-    fn find(&mut self, s: Slot) -> Slot {
+    pub(super) fn find(&mut self, s: Slot) -> Slot {
         let p = *self.parent.get(&s).unwrap_or(&s);
         if p == s {
             return s;
@@ -708,14 +747,14 @@ impl Slots {
         r
     }
 
-    fn value_of(&self, mut s: Slot) -> Option<String> {
+    pub(super) fn value_of(&self, mut s: Slot) -> Option<String> {
         while let Some(&p) = self.parent.get(&s).filter(|&&p| p != s) {
             s = p;
         }
         self.value.get(&s).cloned()
     }
 
-    fn fix(&mut self, s: Slot, v: &str) {
+    pub(super) fn fix(&mut self, s: Slot, v: &str) {
         let r = self.find(s);
         match self.value.get(&r) {
             Some(old) if !same_constant(old, v) => {
@@ -728,7 +767,7 @@ impl Slots {
         }
     }
 
-    fn union(&mut self, a: Slot, b: Slot) {
+    pub(super) fn union(&mut self, a: Slot, b: Slot) {
         let (ra, rb) = (self.find(a), self.find(b));
         if ra == rb {
             return;

@@ -1,0 +1,454 @@
+//! Parameters the plan leaves open, carried into the automata (docs/encoding.md,
+//! "Open parameters").
+//!
+//! The planner chooses a plan's parameters once, before execution. Where the plan
+//! leaves one open, the equalities that the synchronizations ask of it are solved
+//! when the model is built ([`Slots`]: slots joined by equalities are one class, a
+//! class that an equality fixes to a constant is that constant; two constants are
+//! E0524). A class that another constraint reads (`!=`, `<`, `?a + 2 <= ?b`, ...)
+//! becomes a bounded integer variable `par_<token>_<i>`: an enumeration by the index
+//! of its literals (the DDL's order), a number by its declared range. The controller
+//! chooses the variables in the `Parameters` automaton: a chain of committed
+//! locations from the initial one, one controllable edge per value of each variable,
+//! then `chosen`. No time passes and no other automaton moves before the choice is
+//! made, and the Observer checks each constraint, a data guard over the variables,
+//! when its trigger token starts: violated → `ERR`.
+//!
+//! What cannot be encoded (an unbounded numeric type, more than [`MAX_VALUES`]
+//! values, parameters of different types joined by equalities) is E0522.
+
+use super::Lowering;
+use super::syncs::{OpenCheck, Slot, SlotNeeds, Slots, Term, same_constant};
+use crate::diagnostic::Diagnostic;
+use crate::ir::{ParDomain, ParamConstraint, ParamOp};
+use crate::source::Origin;
+use crate::ta::lower::{at, ident};
+use crate::ta::*;
+use std::collections::BTreeMap;
+
+/// Values of one parameter variable at most (one choice edge each).
+pub const MAX_VALUES: i64 = 1024;
+
+/// A parameter variable the controller chooses: its values (code, as written).
+pub(super) struct ParamVar {
+    var: VarId,
+    values: Vec<(i64, String)>,
+    origin: Origin,
+}
+
+/// A constraint on parameter variables that the Observer checks when `trigger` starts.
+pub(super) struct ParamGuard {
+    trigger: usize,
+    /// True when the constraint is broken.
+    violated: Expr,
+    pub(super) origin: Origin,
+}
+
+/// An operand of a constraint once the equalities are solved.
+#[derive(Clone, Debug)]
+enum Operand {
+    /// A variable; the enumeration's literals when it is one.
+    Var(VarId, Option<Vec<String>>),
+    Const(String),
+}
+
+/// The values of a class of slots.
+enum Dom {
+    Num(i64, i64),
+    Enum(String, Vec<String>),
+}
+
+impl<'a> Lowering<'a> {
+    /// The equalities that the chosen targets ask of open parameters, solved for the
+    /// whole plan (none is E0524); the other constraints on open parameters become
+    /// variables and Observer guards (see the module's documentation).
+    pub(super) fn solve_open_parameters(
+        &mut self,
+        needs: &SlotNeeds,
+        params: &[Vec<Option<String>>],
+    ) {
+        let mut slots = Slots::default();
+        for (g, ps) in params.iter().enumerate() {
+            for (i, p) in ps.iter().enumerate() {
+                if let Some(v) = p {
+                    slots.fix((g, i), v);
+                }
+            }
+        }
+        for (a, b) in &needs.same {
+            slots.union(*a, *b);
+        }
+        for (a, v) in &needs.value {
+            slots.fix(*a, v);
+        }
+        if let Some((slot, x, y)) = slots.conflict.clone() {
+            let what = self.slot_name(slot, needs);
+            let d = Diagnostic::error(
+                "E0524",
+                format!("the synchronizations need {what} to be both `{x}` and `{y}`"),
+            )
+            .help("the plan leaves the parameter open, and no choice of it meets every synchronization");
+            self.diags.push(at(d, &self.slot_origin(slot), "open parameter"));
+            return;
+        }
+        let mut members: BTreeMap<Slot, Vec<Slot>> = BTreeMap::new();
+        let pairs = needs.same.iter().flat_map(|&(a, b)| [a, b]);
+        let read = needs.checks.iter().flat_map(|c| &c.terms).filter_map(|(_, t)| match t {
+            Term::Slot(s) => Some(*s),
+            Term::Const(_) => None,
+        });
+        for s in pairs.chain(read) {
+            let class = members.entry(slots.find(s)).or_default();
+            if !class.contains(&s) {
+                class.push(s);
+            }
+        }
+        let mut vars: BTreeMap<Slot, Option<(VarId, Option<Vec<String>>)>> = BTreeMap::new();
+        'checks: for c in &needs.checks {
+            let mut operands = Vec::new();
+            for (k, t) in &c.terms {
+                let slot = match t {
+                    Term::Const(v) => {
+                        operands.push((*k, Operand::Const(v.clone())));
+                        continue;
+                    }
+                    Term::Slot(s) => *s,
+                };
+                if let Some(v) = slots.value_of(slot) {
+                    operands.push((*k, Operand::Const(v)));
+                    continue;
+                }
+                let rep = slots.find(slot);
+                if !vars.contains_key(&rep) {
+                    let v = self.param_var(rep, &members[&rep], needs);
+                    vars.insert(rep, v);
+                }
+                let Some((var, lits)) = vars[&rep].clone() else { continue 'checks };
+                operands.push((*k, Operand::Var(var, lits)));
+            }
+            match violation(c, &operands) {
+                Ok(None) => {}
+                Ok(Some(violated)) => self.param_guards.push(ParamGuard {
+                    trigger: c.trigger,
+                    violated,
+                    origin: c.origin.clone(),
+                }),
+                Err(why) => {
+                    let d = Diagnostic::error(
+                        "E0522",
+                        format!("this parameter constraint cannot be encoded: {why}"),
+                    )
+                    .help("give the parameters in the plan");
+                    self.diags.push(at(d, &c.origin, "not encoded"));
+                }
+            }
+        }
+    }
+
+    /// The variable of a class of open slots (`members`, `rep` its representative),
+    /// declared with the values the slots' types allow in common; `None` (with E0522
+    /// or E0524) when there is no such variable.
+    fn param_var(
+        &mut self,
+        rep: Slot,
+        members: &[Slot],
+        needs: &SlotNeeds,
+    ) -> Option<(VarId, Option<Vec<String>>)> {
+        let origin = self.slot_origin(members.iter().copied().min().unwrap_or(rep));
+        let named = self.slot_name(members.iter().copied().min().unwrap_or(rep), needs);
+        let fail = |l: &mut Self, code: &str, msg: String| {
+            let d = Diagnostic::error(code, msg).help("give the parameter in the plan");
+            l.diags.push(at(d, &origin, "open parameter"));
+            None
+        };
+        let mut dom: Option<Dom> = None;
+        for &m in members {
+            let ty = self.slot_type(m, needs);
+            let Some(pt) = self.domain.par_type(&ty) else {
+                let msg = format!("the type `{ty}` of {named}, which the plan leaves open and a constraint reads, is not known");
+                return fail(self, "E0522", msg);
+            };
+            dom = match (&pt.kind, dom) {
+                (ParDomain::Numeric { lo: Some(lo), hi: Some(hi) }, None) => Some(Dom::Num(*lo, *hi)),
+                (ParDomain::Numeric { lo: Some(lo), hi: Some(hi) }, Some(Dom::Num(a, b))) => {
+                    Some(Dom::Num(a.max(*lo), b.min(*hi)))
+                }
+                (ParDomain::Numeric { .. }, None | Some(Dom::Num(..))) => {
+                    let msg = format!(
+                        "{named} is left open by the plan and read by a constraint, and its type `{ty}` is unbounded: no bounded variable holds it"
+                    );
+                    return fail(self, "E0522", msg);
+                }
+                (ParDomain::Enumeration(lits), None) => Some(Dom::Enum(ty.clone(), lits.clone())),
+                (ParDomain::Enumeration(_), Some(Dom::Enum(t, l))) if t == ty => {
+                    Some(Dom::Enum(t, l))
+                }
+                (_, Some(_)) => {
+                    let msg = format!(
+                        "equalities join {named} with a parameter of another type than `{ty}`: one variable cannot hold both"
+                    );
+                    return fail(self, "E0522", msg);
+                }
+            };
+        }
+        let (values, lits): (Vec<(i64, String)>, _) = match dom? {
+            Dom::Num(lo, hi) if lo > hi => {
+                let msg = format!(
+                    "the parameters joined with {named} by equalities have types with no value in common"
+                );
+                return fail(self, "E0524", msg);
+            }
+            Dom::Num(lo, hi) if hi - lo >= MAX_VALUES => {
+                let msg = format!(
+                    "{named} is left open by the plan and read by a constraint, and its type has {} values, more than the {MAX_VALUES} a variable is given",
+                    hi as i128 - lo as i128 + 1
+                );
+                return fail(self, "E0522", msg);
+            }
+            Dom::Num(lo, hi) => ((lo..=hi).map(|v| (v, v.to_string())).collect(), None),
+            Dom::Enum(_, l) => {
+                (l.iter().enumerate().map(|(i, s)| (i as i64, s.clone())).collect(), Some(l))
+            }
+        };
+        if values.is_empty() {
+            return fail(self, "E0524", format!("the type of {named} has no value"));
+        }
+        let mut name = self.slot_ident(members.iter().copied().min().unwrap_or(rep), needs);
+        while self.net.vars.iter().any(|v| v.name == name) {
+            name.push('_');
+        }
+        let (min, max) = (values[0].0, values[values.len() - 1].0);
+        let what = if members.len() > 1 {
+            format!("{named} (and the {} parameters equal to it)", members.len() - 1)
+        } else {
+            named
+        };
+        let origin = Origin { span: origin.span, what };
+        let var = self.net.add_var(name, VarKind::Int { min, max }, min, origin.clone());
+        self.param_vars.push(ParamVar { var, values, origin });
+        Some((var, lits))
+    }
+
+    /// `parameter i of token X`, or of a new token after the plan.
+    fn slot_name(&self, (g, i): Slot, needs: &SlotNeeds) -> String {
+        match self.plan.tokens().nth(g) {
+            Some((_, t)) => format!("parameter {} of token {}", i + 1, t.id),
+            None => {
+                let n = needs.fresh.iter().find(|f| f.0 == (g, i)).map_or("", |f| f.2.as_str());
+                format!("parameter {n} of a new token after the plan")
+            }
+        }
+    }
+
+    /// `par_<token>_<i>`, or `par_new_<token variable>_<i>` for a new token.
+    fn slot_ident(&self, (g, i): Slot, needs: &SlotNeeds) -> String {
+        match self.plan.tokens().nth(g) {
+            Some((_, t)) => format!("par_{}_{}", ident(&t.id).trim_start_matches('_'), i + 1),
+            None => {
+                let n = needs.fresh.iter().find(|f| f.0 == (g, i)).map_or("", |f| f.2.as_str());
+                format!("par_new_{}", ident(n).trim_start_matches('_'))
+            }
+        }
+    }
+
+    fn slot_origin(&self, (g, _): Slot) -> Origin {
+        match self.plan.tokens().nth(g) {
+            Some((_, t)) => t.origin.clone(),
+            None => self.plan.origin.clone(),
+        }
+    }
+
+    /// The type (by name) of a slot: of its token's value's parameter.
+    fn slot_type(&self, (g, i): Slot, needs: &SlotNeeds) -> String {
+        if let Some((tl, _)) = self.plan.token_at(g) {
+            let v = self.res.token_value[g].expect("a token with parameters has a value");
+            return self.sv(tl).values[v].params.get(i).cloned().unwrap_or_default();
+        }
+        needs.fresh.iter().find(|f| f.0 == (g, i)).map(|f| f.1.clone()).unwrap_or_default()
+    }
+
+    /// The `Parameters` automaton: the controller chooses every parameter variable,
+    /// one committed location each, before anything else happens.
+    pub(super) fn parameters(&mut self) {
+        if self.param_vars.is_empty() {
+            return;
+        }
+        let mut aut = Automaton::new(
+            "Parameters",
+            Origin::generated("the controller chooses the parameters the plan leaves open"),
+        );
+        let mut locs = Vec::new();
+        for p in &self.param_vars {
+            let name = format!("choose_{}", self.net.vars[p.var].name);
+            let l = aut.add_location(name, Vec::new(), p.origin.clone());
+            aut.locations[l].kind = LocKind::Committed;
+            locs.push(l);
+        }
+        let chosen = aut.add_location(
+            "chosen",
+            Vec::new(),
+            Origin::generated("every open parameter is chosen"),
+        );
+        for (i, p) in self.param_vars.iter().enumerate() {
+            let next = locs.get(i + 1).copied().unwrap_or(chosen);
+            let var = &self.net.vars[p.var].name;
+            for (code, text) in &p.values {
+                let what = format!("choose {var} = {text} ({})", p.origin.what);
+                let mut e = Edge::new(locs[i], next, true, Origin { span: p.origin.span, what });
+                e.updates.push((p.var, Expr::Int(*code)));
+                aut.edges.push(e);
+            }
+        }
+        aut.initial = locs[0];
+        self.net.automata.push(aut);
+    }
+
+    /// The Observer's edges to `ERR` for the parameter constraints: enabled once the
+    /// trigger token has started and the chosen values break the constraint.
+    pub(super) fn parameter_checks(&self, ok: LocId, err: LocId, edges: &mut Vec<Edge>) {
+        for p in &self.param_guards {
+            let mut e = Edge::new(ok, err, false, p.origin.clone());
+            let (tl, k) = self.plan.token_at(p.trigger).expect("token");
+            if k > 0 {
+                e.guard.and_data(Expr::var_cmp(self.tls[tl].step, BinOp::Ge, k as i64));
+            }
+            if p.violated != Expr::Bool(true) {
+                e.guard.and_data(p.violated.clone());
+            }
+            edges.push(e);
+        }
+    }
+
+    /// Where the Observer checks parameter constraints (for `stnu::recognise`).
+    pub(super) fn parameter_guards(&self) -> Vec<Origin> {
+        self.param_guards.iter().map(|p| p.origin.clone()).collect()
+    }
+}
+
+/// The condition under which `c` is broken, over the operands its terms resolved
+/// to: `None` when it always holds, `Bool(true)` when it never does; `Err` with the
+/// reason when it has no encoding.
+fn violation(c: &OpenCheck, operands: &[(i64, Operand)]) -> Result<Option<Expr>, String> {
+    let enumeration = !c.symbols.is_empty()
+        || operands.iter().any(|(_, o)| match o {
+            Operand::Var(_, lits) => lits.is_some(),
+            Operand::Const(v) => v.parse::<i64>().is_err(),
+        });
+    if enumeration {
+        return enum_violation(c, operands);
+    }
+    let mut constant = c.constant;
+    let (mut lhs, mut rhs) = (Vec::new(), Vec::new());
+    for (k, o) in operands {
+        match o {
+            Operand::Const(v) => {
+                let v: i64 = v.parse().map_err(|_| format!("`{v}` is not a number"))?;
+                constant = k
+                    .checked_mul(v)
+                    .and_then(|x| constant.checked_add(x))
+                    .ok_or("its constants overflow")?;
+            }
+            Operand::Var(x, _) if *k > 0 => lhs.push(scaled(*k, *x)),
+            Operand::Var(x, _) => rhs.push(scaled(-*k, *x)),
+        }
+    }
+    if lhs.is_empty() && rhs.is_empty() {
+        let holds = compare(c.op, constant, 0);
+        return Ok((!holds).then_some(Expr::Bool(true)));
+    }
+    if constant > 0 {
+        lhs.push(Expr::Int(constant));
+    } else if constant < 0 {
+        rhs.push(Expr::Int(-constant));
+    }
+    Ok(Some(Expr::bin(broken(c.op), sum(lhs), sum(rhs))))
+}
+
+/// An enumeration comparison: one variable or literal on each side, `=` or `!=`.
+fn enum_violation(c: &OpenCheck, operands: &[(i64, Operand)]) -> Result<Option<Expr>, String> {
+    let mut sides: Vec<Operand> = operands.iter().map(|(_, o)| o.clone()).collect();
+    sides.extend(c.symbols.iter().map(|(_, s)| Operand::Const(s.clone())));
+    let [a, b] = &sides[..] else {
+        return Err("an enumeration comparison has one value on each side".into());
+    };
+    if !matches!(c.op, ParamOp::Eq | ParamOp::Ne) {
+        return Err("enumerations compare with `=` and `!=` only".into());
+    }
+    let lits = sides.iter().find_map(|o| match o {
+        Operand::Var(_, Some(l)) => Some(l.clone()),
+        _ => None,
+    });
+    let code = |o: &Operand| -> Result<Expr, String> {
+        match (o, &lits) {
+            (Operand::Var(x, _), _) => Ok(Expr::Var(*x)),
+            (Operand::Const(v), Some(l)) => {
+                Ok(Expr::Int(l.iter().position(|s| s == v).map_or(-1, |i| i as i64)))
+            }
+            (Operand::Const(v), None) => {
+                v.parse().map(Expr::Int).map_err(|_| format!("`{v}` is not a number"))
+            }
+        }
+    };
+    if let (Operand::Const(x), Operand::Const(y)) = (a, b) {
+        let holds = same_constant(x, y) == (c.op == ParamOp::Eq);
+        return Ok((!holds).then_some(Expr::Bool(true)));
+    }
+    Ok(Some(Expr::bin(broken(c.op), code(a)?, code(b)?)))
+}
+
+fn scaled(k: i64, x: VarId) -> Expr {
+    if k == 1 { Expr::Var(x) } else { Expr::bin(BinOp::Mul, Expr::Int(k), Expr::Var(x)) }
+}
+
+fn sum(terms: Vec<Expr>) -> Expr {
+    terms.into_iter().reduce(|a, b| Expr::bin(BinOp::Add, a, b)).unwrap_or(Expr::Int(0))
+}
+
+/// The comparison that says `op` is broken.
+fn broken(op: ParamOp) -> BinOp {
+    match op {
+        ParamOp::Eq => BinOp::Ne,
+        ParamOp::Ne => BinOp::Eq,
+        ParamOp::Lt => BinOp::Ge,
+        ParamOp::Le => BinOp::Gt,
+        ParamOp::Gt => BinOp::Le,
+        ParamOp::Ge => BinOp::Lt,
+    }
+}
+
+fn compare(op: ParamOp, a: i64, b: i64) -> bool {
+    match op {
+        ParamOp::Eq => a == b,
+        ParamOp::Ne => a != b,
+        ParamOp::Lt => a < b,
+        ParamOp::Le => a <= b,
+        ParamOp::Gt => a > b,
+        ParamOp::Ge => a >= b,
+    }
+}
+
+/// A constraint as DDL writes it: `?a + 2 <= ?b`.
+pub(super) fn constraint_text(c: &ParamConstraint) -> String {
+    let side = |sign: i64| {
+        let mut parts: Vec<String> = c
+            .terms
+            .iter()
+            .filter(|(k, _)| k.signum() == sign)
+            .map(|(k, v)| if k.abs() == 1 { format!("?{v}") } else { format!("{}*?{v}", k.abs()) })
+            .collect();
+        parts.extend(c.symbols.iter().filter(|(k, _)| *k == sign).map(|(_, s)| s.clone()));
+        if c.constant.signum() == sign {
+            parts.push(c.constant.abs().to_string());
+        }
+        if parts.is_empty() { "0".to_string() } else { parts.join(" + ") }
+    };
+    let op = match c.op {
+        ParamOp::Eq => "=",
+        ParamOp::Ne => "!=",
+        ParamOp::Lt => "<",
+        ParamOp::Le => "<=",
+        ParamOp::Gt => ">",
+        ParamOp::Ge => ">=",
+    };
+    format!("{} {op} {}", side(1), side(-1))
+}
