@@ -205,6 +205,40 @@ fn vars_json(net: &Network, d: &Discrete) -> Value {
 
 /// The strategy explained on the plan: each state by the origins of its locations,
 /// each rule as what to do (the origins of the edges) and when.
+/// The parameters the paper encoding's `Parameters` automaton has chosen in `disc`
+/// (`par_1_1 = 3, ...`): the variables its edges set, except those set on edges it
+/// can still take.
+fn chosen_parameters(net: &crate::ta::Network, disc: &super::semantics::Discrete) -> String {
+    let Some(a) = net.find_automaton("Parameters") else { return String::new() };
+    let aut = &net.automata[a];
+    let mut ahead = vec![disc.locs[a]];
+    let mut i = 0;
+    while i < ahead.len() {
+        let from = ahead[i];
+        for e in aut.edges.iter().filter(|e| e.source == from) {
+            if !ahead.contains(&e.target) {
+                ahead.push(e.target);
+            }
+        }
+        i += 1;
+    }
+    let mut vars: Vec<usize> = Vec::new();
+    let mut later: Vec<usize> = Vec::new();
+    for e in &aut.edges {
+        for &(v, _) in &e.updates {
+            if ahead.contains(&e.source) {
+                later.push(v);
+            } else if !vars.contains(&v) {
+                vars.push(v);
+            }
+        }
+    }
+    vars.retain(|v| !later.contains(v));
+    let shown: Vec<String> =
+        vars.iter().map(|&v| format!("{} = {}", net.vars[v].name, disc.vars[v])).collect();
+    shown.join(", ")
+}
+
 pub fn explained(sys: &System, strat: &Strategy) -> String {
     let names = sys.clock_names();
     let mut out = String::new();
@@ -223,7 +257,9 @@ pub fn explained(sys: &System, strat: &Strategy) -> String {
                 }
             })
             .collect();
-        out.push_str(&format!("in {}:\n", locs.join(", ")));
+        let chosen = chosen_parameters(sys.net, &st.disc);
+        let with = if chosen.is_empty() { String::new() } else { format!(", with {chosen}") };
+        out.push_str(&format!("in {}{with}:\n", locs.join(", ")));
         for r in &st.rules {
             let when = r.zone.fmt_with(&names);
             match &r.action {

@@ -285,7 +285,7 @@ impl Builder<'_> {
             self.reasons.push((
                 Origin { span: o.span, what: o.what.clone() },
                 format!(
-                    "{}: this parameter constraint reads parameters the plan leaves open, which the controller must choose; an STNU has no parameters",
+                    "{}: a parameter constraint reads parameters the plan leaves open, which the controller would have to choose; an STNU has no parameters",
                     o.what
                 ),
             ));

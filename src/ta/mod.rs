@@ -385,13 +385,20 @@ pub const CODES: &[CodeInfo] = &[
     },
     CodeInfo {
         code: "E0522",
-        title: "parameter constraint on a parameter the plan leaves open",
-        explanation: "Parameter constraints are compared when the model is built, from the \
-                      plan's ground parameters. Equalities on parameters the plan leaves open \
-                      (PLATINUm's plans often omit them) are solved for the whole plan, since \
-                      the planner chooses them once, before execution. Any other constraint \
-                      (`!=`, `<`, a linear relation) on an open parameter is not encoded: give \
-                      the parameters in the plan.",
+        title: "parameter constraint on an open parameter that cannot be encoded",
+        explanation: "Parameter constraints are compared when the model is built where the \
+                      plan fixes the parameters. Where it leaves them open (PLATINUm's plans \
+                      often omit them), equalities are solved for the whole plan, and every \
+                      other constraint that reads an open parameter (`!=`, `<`, `?a + 2 <= ?b`) \
+                      is carried into the automata: the parameter becomes a bounded variable \
+                      that the controller chooses before execution (the `Parameters` \
+                      automaton), and the Observer checks the constraint when its trigger \
+                      token starts (docs/encoding.md, Open parameters). This code says that \
+                      such a constraint cannot be encoded: the parameter's numeric type is \
+                      unbounded (`[0, +INF]`), or has more than 1024 values, or equalities \
+                      join parameters of different types into one variable, or the constraint \
+                      names a variable that is no argument of the values it relates. Give the \
+                      parameter in the plan, or bound its type in the domain.",
     },
     CodeInfo {
         code: "E0523",
@@ -405,8 +412,9 @@ pub const CODES: &[CodeInfo] = &[
         title: "open parameters cannot meet every synchronization",
         explanation: "The plan leaves a token's parameter open, and the synchronizations met on \
                       the plan's tokens ask it to equal two different constants (through \
-                      equalities such as `?x1 = ?x2` with other tokens' parameters): no choice of \
-                      the parameter meets them all.",
+                      equalities such as `?x1 = ?x2` with other tokens' parameters), or \
+                      equalities join it with parameters whose types have no value in common: \
+                      no choice of the parameter meets them all.",
     },
     CodeInfo {
         code: "W0520",

@@ -113,8 +113,9 @@ pub fn lower_alone(plan: &Plan, opts: &Options) -> (Option<Network>, Vec<Diagnos
 }
 
 /// The parameter constraints that the Observer of `plan`'s paper encoding checks on
-/// parameters the plan leaves open (the controller chooses them: `Parameters`); empty
-/// when the plan cannot be lowered.
+/// parameters the plan leaves open (the controller chooses them: `Parameters`), and
+/// those it cannot encode (E0522, E0524, with the message); empty when the plan
+/// cannot be lowered for another reason.
 pub fn open_parameter_checks(domain: &Domain, plan: &Plan, opts: &Options) -> Vec<Origin> {
     let (res, diags) = resolve(domain, plan, opts);
     let Some(res) = res.filter(|_| !crate::diagnostic::has_errors(&diags)) else {
@@ -126,7 +127,12 @@ pub fn open_parameter_checks(domain: &Domain, plan: &Plan, opts: &Options) -> Ve
         return Vec::new();
     }
     l.build();
-    l.parameter_guards()
+    let mut out = l.parameter_guards();
+    for d in l.diags.iter().filter(|d| d.code == "E0522" || d.code == "E0524") {
+        let span = d.labels.iter().find(|x| x.primary).map(|x| x.span);
+        out.push(Origin { span, what: format!("{} ({})", d.message, d.code) });
+    }
+    out
 }
 
 fn lower_resolved(

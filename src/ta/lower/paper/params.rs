@@ -280,7 +280,8 @@ impl<'a> Lowering<'a> {
         let mut locs = Vec::new();
         for p in &self.param_vars {
             let name = format!("choose_{}", self.net.vars[p.var].name);
-            let l = aut.add_location(name, Vec::new(), p.origin.clone());
+            let o = Origin { span: p.origin.span, what: format!("choosing {}", p.origin.what) };
+            let l = aut.add_location(name, Vec::new(), o);
             aut.locations[l].kind = LocKind::Committed;
             locs.push(l);
         }
@@ -434,7 +435,7 @@ pub(super) fn constraint_text(c: &ParamConstraint) -> String {
             .terms
             .iter()
             .filter(|(k, _)| k.signum() == sign)
-            .map(|(k, v)| if k.abs() == 1 { format!("?{v}") } else { format!("{}*?{v}", k.abs()) })
+            .map(|(k, v)| if k.abs() == 1 { v.clone() } else { format!("{}*{v}", k.abs()) })
             .collect();
         parts.extend(c.symbols.iter().filter(|(k, _)| *k == sign).map(|(_, s)| s.clone()));
         if c.constant.signum() == sign {
