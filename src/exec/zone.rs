@@ -44,7 +44,7 @@ pub fn token_edges(net: &Network, plan: &Plan) -> Result<TokenEdges, Diagnostic>
                     let g = tokens.iter().position(|t| {
                         e.origin.span.is_some()
                             && e.origin.span == t.origin.span
-                            && e.origin.what == format!("token {}", t.id)
+                            && e.origin.what == t.origin.what
                     })?;
                     found[g] = true;
                     Some(g)
