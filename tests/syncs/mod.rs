@@ -280,3 +280,118 @@ fn synchronization_codes() {
     }
     assert_eq!(seen, 5);
 }
+
+/// What a case of `tests/syncs/open/` expects, from its comment lines.
+struct OpenCase {
+    verdict: Verdict,
+    domain: String,
+    /// `choose: VAR = VALUE`: the strategy's only choice for `VAR`.
+    choose: Vec<(String, String)>,
+    /// `names: TEXT`: what the counter-play's move to `ERR` names.
+    names: Vec<String>,
+    /// `variables: N`: how many parameter variables the network has.
+    variables: Option<usize>,
+}
+
+fn open_case(text: &str) -> OpenCase {
+    let mut case =
+        OpenCase { verdict: Verdict::Controllable, domain: String::new(), choose: Vec::new(), names: Vec::new(), variables: None };
+    for line in text.lines().filter_map(|l| l.strip_prefix("# ")) {
+        if let Some(rest) = line.strip_prefix("expect: ") {
+            let (v, d) = rest.split_once(" (domain: ").expect("expect: VERDICT (domain: FILE)");
+            case.verdict =
+                if v == "controllable" { Verdict::Controllable } else { Verdict::NotControllable };
+            case.domain = d.trim_end_matches(')').to_string();
+        } else if let Some(rest) = line.strip_prefix("choose: ") {
+            let (var, value) = rest.split_once(" = ").expect("choose: VAR = VALUE");
+            case.choose.push((var.to_string(), value.to_string()));
+        } else if let Some(rest) = line.strip_prefix("names: ") {
+            case.names.push(rest.to_string());
+        } else if let Some(rest) = line.strip_prefix("variables: ") {
+            case.variables = Some(rest.parse().expect("a number"));
+        }
+    }
+    assert!(!case.domain.is_empty(), "no expectation");
+    case
+}
+
+/// Decides `net`'s query with the strategy or counter-play, explained.
+fn decide(net: &tgac::ta::Network) -> (Verdict, String) {
+    let mut opts = tgac::solver::Options::default();
+    match tgac::solver::decide(net, &net.queries[0], &mut opts, true).expect("solves") {
+        tgac::solver::Decision::Decided { verdict, evidence, .. } => {
+            (verdict, evidence.map(|e| e.explained).unwrap_or_default())
+        }
+        tgac::solver::Decision::Unknown { .. } => panic!("no verdict"),
+    }
+}
+
+/// The cases of `tests/syncs/open/`: plans that leave open parameters which the
+/// synchronizations constrain beyond equalities (`!=`, `<`, `?a + 2 <= ?b`, an equality
+/// chain joined with `!=`). Each says in its comment `expect: VERDICT (domain: FILE)`,
+/// and `choose:`, `names:`, `variables:` lines (see [`OpenCase`]). Each is also
+/// exported to UPPAAL XML and read back with the same verdict, and refused by the STNU
+/// path (E0701, with the reason).
+#[test]
+fn open_parameters_are_chosen_by_the_controller() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/syncs/open");
+    let mut seen = 0;
+    let mut failures = Vec::new();
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_none_or(|e| e != "plan") {
+            continue;
+        }
+        let name = path.file_name().unwrap().to_string_lossy().into_owned();
+        let case = open_case(&std::fs::read_to_string(&path).unwrap());
+        let (d, p) = builders::load(&dir.join(&case.domain), &path)
+            .unwrap_or_else(|e| panic!("{name}: {e:#?}"));
+        let opts = Default::default();
+        let (net, diags) = tgac::ta::lower::lower(Some(&d), &p, &opts);
+        assert!(!tgac::diagnostic::has_errors(&diags), "{name}: {diags:#?}");
+        let net = net.expect("a network");
+        let vars = net.vars.iter().filter(|v| v.name.starts_with("par_")).count();
+        if let Some(n) = case.variables {
+            assert_eq!(vars, n, "{name}: parameter variables");
+        }
+        assert_eq!(net.find_automaton("Parameters").is_some(), vars > 0, "{name}");
+        let (verdict, explained) = decide(&net);
+        if verdict != case.verdict {
+            failures.push(format!("{name}: {verdict:?}, expected {:?}", case.verdict));
+        }
+        for (var, value) in &case.choose {
+            let lines: Vec<&str> =
+                explained.lines().filter(|l| l.contains(&format!("choose {var} = "))).collect();
+            let want = format!("choose {var} = {value} ");
+            if lines.is_empty() || !lines.iter().all(|l| l.contains(&want)) {
+                failures.push(format!("{name}: the strategy does not choose {var} = {value}: {lines:?}"));
+            }
+        }
+        for text in &case.names {
+            if !explained.lines().any(|l| l.contains("nature: ") && l.contains(text.as_str())) {
+                failures.push(format!("{name}: the counter-play does not name `{text}`"));
+            }
+        }
+        // the UPPAAL export reads back with the same verdict
+        let xml = tgac::export::xml::write(&net);
+        let mut sm = tgac::source::SourceMap::new();
+        let file = sm.add(format!("{name}.xml"), xml.clone());
+        let model = tgac::uppaal::read_xml(file, "model", &xml).expect("reads back");
+        let mut o = tgac::solver::Options::default();
+        match tgac::solver::decide(&model.net, &model.queries[0].query, &mut o, false) {
+            Ok(tgac::solver::Decision::Decided { verdict: v, .. }) if v == case.verdict => {}
+            other => failures.push(format!("{name}: read back from XML: {other:?}")),
+        }
+        // no STNU, and the reason says why
+        if vars > 0 {
+            match tgac::stnu::recognise(&d, &p, &opts) {
+                Err(ds) if ds[0].code == "E0701" && format!("{ds:?}").contains("leaves open") => {}
+                Err(ds) => failures.push(format!("{name}: STNU refusal without the reason: {ds:?}")),
+                Ok(_) => failures.push(format!("{name}: recognised as an STNU")),
+            }
+        }
+        seen += 1;
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+    assert_eq!(seen, 7);
+}
