@@ -278,7 +278,7 @@ fn synchronization_codes() {
         assert!(tgac::diagnostic::lookup(code).is_some(), "{code} explained");
         seen += 1;
     }
-    assert_eq!(seen, 5);
+    assert_eq!(seen, 6);
 }
 
 /// What a case of `tests/syncs/open/` expects, from its comment lines.
@@ -393,5 +393,5 @@ fn open_parameters_are_chosen_by_the_controller() {
         seen += 1;
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
-    assert_eq!(seen, 7);
+    assert_eq!(seen, 8);
 }
