@@ -382,6 +382,12 @@ fn open_parameters_are_chosen_by_the_controller() {
             Ok(tgac::solver::Decision::Decided { verdict: v, .. }) if v == case.verdict => {}
             other => failures.push(format!("{name}: read back from XML: {other:?}")),
         }
+        // the same through the command line: `tgac build`, `tgac solve MODEL.xml`
+        let out = cli_round_trip(&dir.join(&case.domain), &path);
+        let want = if case.verdict == Verdict::Controllable { " -- Property is satisfied." } else { " -- Property is not satisfied." };
+        if !out.lines().any(|l| l == want) {
+            failures.push(format!("{name}: tgac solve MODEL.xml says {out}"));
+        }
         // no STNU, and the reason says why
         if vars > 0 {
             match tgac::stnu::recognise(&d, &p, &opts) {
@@ -393,5 +399,27 @@ fn open_parameters_are_chosen_by_the_controller() {
         seen += 1;
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
-    assert_eq!(seen, 8);
+    assert_eq!(seen, 9);
+}
+
+/// `tgac build DOMAIN PLAN --emit xml`, then `tgac solve` on the XML: its stdout.
+fn cli_round_trip(domain: &std::path::Path, plan: &std::path::Path) -> String {
+    let stem = plan.file_stem().unwrap().to_string_lossy().into_owned();
+    let dir = std::env::temp_dir().join(format!("tgac-open-{}-{stem}", std::process::id()));
+    let run = |args: &[&std::ffi::OsStr]| {
+        std::process::Command::new(env!("CARGO_BIN_EXE_tgac")).args(args).output().unwrap()
+    };
+    let built = run(&[
+        "build".as_ref(),
+        domain.as_os_str(),
+        plan.as_os_str(),
+        "-o".as_ref(),
+        dir.as_os_str(),
+        "--emit".as_ref(),
+        "xml".as_ref(),
+    ]);
+    assert!(built.status.success(), "{}", String::from_utf8_lossy(&built.stderr));
+    let solved = run(&["solve".as_ref(), dir.join(format!("{stem}.xml")).as_os_str()]);
+    let _ = std::fs::remove_dir_all(&dir);
+    String::from_utf8_lossy(&solved.stdout).into_owned()
 }

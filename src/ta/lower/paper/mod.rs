@@ -122,8 +122,9 @@ pub fn open_parameter_checks(domain: &Domain, plan: &Plan, opts: &Options) -> Ve
         return Vec::new();
     };
     let mut l = Lowering::new(domain, plan, res, opts);
+    let any_open = l.token_params().iter().flatten().any(Option::is_none);
     l.check_transitions();
-    if crate::diagnostic::has_errors(&l.diags) {
+    if !any_open || crate::diagnostic::has_errors(&l.diags) {
         return Vec::new();
     }
     l.build();

@@ -235,7 +235,7 @@ impl<'a> Lowering<'a> {
             Some((_, t)) => format!("parameter {} of token {}", i + 1, t.id),
             None => {
                 let n = needs.fresh.iter().find(|f| f.0 == (g, i)).map_or("", |f| f.2.as_str());
-                format!("parameter {n} of a new token after the plan")
+                format!("parameter {} of {n}, a new token after the plan", i + 1)
             }
         }
     }
@@ -246,7 +246,7 @@ impl<'a> Lowering<'a> {
             Some((_, t)) => format!("par_{}_{}", ident(&t.id).trim_start_matches('_'), i + 1),
             None => {
                 let n = needs.fresh.iter().find(|f| f.0 == (g, i)).map_or("", |f| f.2.as_str());
-                format!("par_new_{}", ident(n).trim_start_matches('_'))
+                format!("par_new_{}_{}", ident(n).trim_start_matches('_'), i + 1)
             }
         }
     }

@@ -55,7 +55,7 @@ pub(super) struct SlotNeeds {
     pub(super) value: Vec<(Slot, String)>,
     /// Constraints other than equalities that read open parameters.
     pub(super) checks: Vec<OpenCheck>,
-    /// The parameter slots of new tokens after the plan: their type and a name.
+    /// The parameter slots of new tokens after the plan: their type and token variable.
     pub(super) fresh: Vec<(Slot, String, String)>,
 }
 
@@ -300,7 +300,7 @@ impl<'a> Lowering<'a> {
     }
 
     /// The ground parameters of each token, `None` where the plan leaves one open.
-    fn token_params(&self) -> Vec<Vec<Option<String>>> {
+    pub(super) fn token_params(&self) -> Vec<Vec<Option<String>>> {
         self.plan
             .tokens()
             .enumerate()
@@ -574,8 +574,7 @@ fn param_check(
                 // a new token after the plan: its parameters are its own, free
                 None => {
                     let ty = types.get(j).and_then(|t| t.get(i)).cloned().unwrap_or_default();
-                    let name = format!("{}_{}", b.targets[j - 1].var, i + 1);
-                    new_slots.push(((fresh + j, i), ty, name));
+                    new_slots.push(((fresh + j, i), ty, b.targets[j - 1].var.clone()));
                     Term::Slot((fresh + j, i))
                 }
             };
