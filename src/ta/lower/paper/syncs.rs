@@ -667,13 +667,13 @@ fn param_check(
     ParamCheck::Holds(needs)
 }
 
-enum Side<'c> {
+pub(super) enum Side<'c> {
     Var(&'c str),
     Const(String),
 }
 
 /// `?x = ?y`, `?x = k` or `?x = sym` (either way round).
-fn simple_equality(c: &ParamConstraint) -> Option<(&str, Side<'_>)> {
+pub(super) fn simple_equality(c: &ParamConstraint) -> Option<(&str, Side<'_>)> {
     if c.op != ParamOp::Eq {
         return None;
     }
