@@ -294,8 +294,13 @@ struct OpenCase {
 }
 
 fn open_case(text: &str) -> OpenCase {
-    let mut case =
-        OpenCase { verdict: Verdict::Controllable, domain: String::new(), choose: Vec::new(), names: Vec::new(), variables: None };
+    let mut case = OpenCase {
+        verdict: Verdict::Controllable,
+        domain: String::new(),
+        choose: Vec::new(),
+        names: Vec::new(),
+        variables: None,
+    };
     for line in text.lines().filter_map(|l| l.strip_prefix("# ")) {
         if let Some(rest) = line.strip_prefix("expect: ") {
             let (v, d) = rest.split_once(" (domain: ").expect("expect: VERDICT (domain: FILE)");
@@ -364,7 +369,9 @@ fn open_parameters_are_chosen_by_the_controller() {
                 explained.lines().filter(|l| l.contains(&format!("choose {var} = "))).collect();
             let want = format!("choose {var} = {value} ");
             if lines.is_empty() || !lines.iter().all(|l| l.contains(&want)) {
-                failures.push(format!("{name}: the strategy does not choose {var} = {value}: {lines:?}"));
+                failures.push(format!(
+                    "{name}: the strategy does not choose {var} = {value}: {lines:?}"
+                ));
             }
         }
         for text in &case.names {
@@ -384,7 +391,11 @@ fn open_parameters_are_chosen_by_the_controller() {
         }
         // the same through the command line: `tgac build`, `tgac solve MODEL.xml`
         let out = cli_round_trip(&dir.join(&case.domain), &path);
-        let want = if case.verdict == Verdict::Controllable { " -- Property is satisfied." } else { " -- Property is not satisfied." };
+        let want = if case.verdict == Verdict::Controllable {
+            " -- Property is satisfied."
+        } else {
+            " -- Property is not satisfied."
+        };
         if !out.lines().any(|l| l == want) {
             failures.push(format!("{name}: tgac solve MODEL.xml says {out}"));
         }
@@ -392,7 +403,9 @@ fn open_parameters_are_chosen_by_the_controller() {
         if vars > 0 {
             match tgac::stnu::recognise(&d, &p, &opts) {
                 Err(ds) if ds[0].code == "E0701" && format!("{ds:?}").contains("leaves open") => {}
-                Err(ds) => failures.push(format!("{name}: STNU refusal without the reason: {ds:?}")),
+                Err(ds) => {
+                    failures.push(format!("{name}: STNU refusal without the reason: {ds:?}"))
+                }
                 Ok(_) => failures.push(format!("{name}: recognised as an STNU")),
             }
         }

@@ -125,9 +125,12 @@ pub fn open_parameter_checks(domain: &Domain, plan: &Plan, opts: &Options) -> Ve
     // with every parameter of the plan given, only a new token's (after the plan) are
     // open, and only a constraint other than a plain equality can read them
     let any_open = l.token_params().iter().flatten().any(Option::is_none)
-        || domain.syncs.iter().flat_map(|s| &s.bodies).flat_map(|b| &b.constraints).any(|c| {
-            syncs::simple_equality(c).is_none()
-        });
+        || domain
+            .syncs
+            .iter()
+            .flat_map(|s| &s.bodies)
+            .flat_map(|b| &b.constraints)
+            .any(|c| syncs::simple_equality(c).is_none());
     l.check_transitions();
     if !any_open || crate::diagnostic::has_errors(&l.diags) {
         return Vec::new();

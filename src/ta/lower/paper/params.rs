@@ -44,6 +44,9 @@ pub(super) struct ParamGuard {
     pub(super) origin: Origin,
 }
 
+/// The variable of a class of slots, with the enumeration's literals when it is one.
+type ClassVar = (VarId, Option<Vec<String>>);
+
 /// An operand of a constraint once the equalities are solved.
 #[derive(Clone, Debug)]
 enum Operand {
@@ -103,7 +106,7 @@ impl<'a> Lowering<'a> {
                 class.push(s);
             }
         }
-        let mut vars: BTreeMap<Slot, Option<(VarId, Option<Vec<String>>)>> = BTreeMap::new();
+        let mut vars: BTreeMap<Slot, Option<ClassVar>> = BTreeMap::new();
         'checks: for c in &needs.checks {
             let mut operands = Vec::new();
             for (k, t) in &c.terms {
@@ -119,9 +122,8 @@ impl<'a> Lowering<'a> {
                     continue;
                 }
                 let rep = slots.find(slot);
-                if !vars.contains_key(&rep) {
-                    let v = self.param_var(rep, &members[&rep], needs);
-                    vars.insert(rep, v);
+                if let std::collections::btree_map::Entry::Vacant(e) = vars.entry(rep) {
+                    e.insert(self.param_var(rep, &members[&rep], needs));
                 }
                 let Some((var, lits)) = vars[&rep].clone() else { continue 'checks };
                 operands.push((*k, Operand::Var(var, lits)));
@@ -148,12 +150,7 @@ impl<'a> Lowering<'a> {
     /// The variable of a class of open slots (`members`, `rep` its representative),
     /// declared with the values the slots' types allow in common; `None` (with E0522
     /// or E0524) when there is no such variable.
-    fn param_var(
-        &mut self,
-        rep: Slot,
-        members: &[Slot],
-        needs: &SlotNeeds,
-    ) -> Option<(VarId, Option<Vec<String>>)> {
+    fn param_var(&mut self, rep: Slot, members: &[Slot], needs: &SlotNeeds) -> Option<ClassVar> {
         let origin = self.slot_origin(members.iter().copied().min().unwrap_or(rep));
         let named = self.slot_name(members.iter().copied().min().unwrap_or(rep), needs);
         let fail = |l: &mut Self, code: &str, msg: String| {
@@ -165,11 +162,15 @@ impl<'a> Lowering<'a> {
         for &m in members {
             let ty = self.slot_type(m, needs);
             let Some(pt) = self.domain.par_type(&ty) else {
-                let msg = format!("the type `{ty}` of {named}, which the plan leaves open and a constraint reads, is not known");
+                let msg = format!(
+                    "the type `{ty}` of {named}, which the plan leaves open and a constraint reads, is not known"
+                );
                 return fail(self, "E0522", msg);
             };
             dom = match (&pt.kind, dom) {
-                (ParDomain::Numeric { lo: Some(lo), hi: Some(hi) }, None) => Some(Dom::Num(*lo, *hi)),
+                (ParDomain::Numeric { lo: Some(lo), hi: Some(hi) }, None) => {
+                    Some(Dom::Num(*lo, *hi))
+                }
                 (ParDomain::Numeric { lo: Some(lo), hi: Some(hi) }, Some(Dom::Num(a, b))) => {
                     Some(Dom::Num(a.max(*lo), b.min(*hi)))
                 }

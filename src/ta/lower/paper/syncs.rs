@@ -697,7 +697,10 @@ pub(super) fn same_constant(a: &str, b: &str) -> bool {
 
 /// The truth of a constraint once every variable it reads has a value; `None` when
 /// one is open.
-pub(super) fn evaluate(c: &ParamConstraint, value: &dyn Fn(&str) -> Option<String>) -> Option<bool> {
+pub(super) fn evaluate(
+    c: &ParamConstraint,
+    value: &dyn Fn(&str) -> Option<String>,
+) -> Option<bool> {
     let mut values = Vec::new();
     for (_, v) in &c.terms {
         values.push(value(v)?);
