@@ -395,8 +395,11 @@ pub const CODES: &[CodeInfo] = &[
                       automaton), and the Observer checks the constraint when its trigger \
                       token starts (docs/encoding.md, Open parameters). This code says that \
                       such a constraint cannot be encoded: the parameter's numeric type is \
-                      unbounded (`[0, +INF]`), or has more than 1024 values, or equalities \
-                      join parameters of different types into one variable, or the constraint \
+                      unbounded (`[0, +INF]`) or has more than 2^20 values, or more than 1024 \
+                      values are left to choose from (a variable that a constraint reads \
+                      with another keeps every value of its type; one read alone keeps one \
+                      value per outcome of its constraints), or equalities join parameters \
+                      of different types into one variable, or the constraint \
                       names a variable that is no argument of the values it relates. Give the \
                       parameter in the plan, or bound its type in the domain.",
     },

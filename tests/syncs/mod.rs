@@ -278,7 +278,7 @@ fn synchronization_codes() {
         assert!(tgac::diagnostic::lookup(code).is_some(), "{code} explained");
         seen += 1;
     }
-    assert_eq!(seen, 6);
+    assert_eq!(seen, 7);
 }
 
 /// What a case of `tests/syncs/open/` expects, from its comment lines.
@@ -291,6 +291,8 @@ struct OpenCase {
     names: Vec<String>,
     /// `variables: N`: how many parameter variables the network has.
     variables: Option<usize>,
+    /// `choices: N`: how many choice edges the `Parameters` automaton has.
+    choices: Option<usize>,
 }
 
 fn open_case(text: &str) -> OpenCase {
@@ -300,6 +302,7 @@ fn open_case(text: &str) -> OpenCase {
         choose: Vec::new(),
         names: Vec::new(),
         variables: None,
+        choices: None,
     };
     for line in text.lines().filter_map(|l| l.strip_prefix("# ")) {
         if let Some(rest) = line.strip_prefix("expect: ") {
@@ -314,6 +317,8 @@ fn open_case(text: &str) -> OpenCase {
             case.names.push(rest.to_string());
         } else if let Some(rest) = line.strip_prefix("variables: ") {
             case.variables = Some(rest.parse().expect("a number"));
+        } else if let Some(rest) = line.strip_prefix("choices: ") {
+            case.choices = Some(rest.parse().expect("a number"));
         }
     }
     assert!(!case.domain.is_empty(), "no expectation");
@@ -359,7 +364,11 @@ fn open_parameters_are_chosen_by_the_controller() {
         if let Some(n) = case.variables {
             assert_eq!(vars, n, "{name}: parameter variables");
         }
-        assert_eq!(net.find_automaton("Parameters").is_some(), vars > 0, "{name}");
+        let choice = net.find_automaton("Parameters");
+        assert_eq!(choice.is_some(), vars > 0, "{name}");
+        if let Some(n) = case.choices {
+            assert_eq!(choice.map(|a| net.automata[a].edges.len()), Some(n), "{name}: choices");
+        }
         let (verdict, explained) = decide(&net);
         if verdict != case.verdict {
             failures.push(format!("{name}: {verdict:?}, expected {:?}", case.verdict));
@@ -412,7 +421,7 @@ fn open_parameters_are_chosen_by_the_controller() {
         seen += 1;
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
-    assert_eq!(seen, 9);
+    assert_eq!(seen, 10);
 }
 
 /// `tgac build DOMAIN PLAN --emit xml`, then `tgac solve` on the XML: its stdout.

@@ -14,8 +14,10 @@
 //! made, and the Observer checks each constraint, a data guard over the variables,
 //! when its trigger token starts: violated → `ERR`.
 //!
-//! What cannot be encoded (an unbounded numeric type, more than [`MAX_VALUES`]
-//! values, parameters of different types joined by equalities) is E0522.
+//! A variable that only constraints of its own read is chosen among one value per
+//! outcome of those constraints ([`Lowering::representative_values`]). What cannot be
+//! encoded (an unbounded numeric type, more than [`MAX_VALUES`] values to choose
+//! from, parameters of different types joined by equalities) is E0522.
 
 use super::Lowering;
 use super::syncs::{OpenCheck, Slot, SlotNeeds, Slots, Term, same_constant};
@@ -26,13 +28,19 @@ use crate::ta::lower::{at, ident};
 use crate::ta::*;
 use std::collections::BTreeMap;
 
-/// Values of one parameter variable at most (one choice edge each).
-pub const MAX_VALUES: i64 = 1024;
+/// Values of one parameter variable the controller chooses from at most (one choice
+/// edge each).
+pub const MAX_VALUES: usize = 1024;
 
-/// A parameter variable the controller chooses: its values (code, as written).
+/// Values of a parameter type examined at most (to find the ones that matter).
+const MAX_RANGE: i64 = 1 << 20;
+
+/// A parameter variable the controller chooses: the values it chooses from (codes;
+/// the enumeration's literals name them).
 pub(super) struct ParamVar {
     var: VarId,
-    values: Vec<(i64, String)>,
+    values: Vec<i64>,
+    lits: Option<Vec<String>>,
     origin: Origin,
 }
 
@@ -145,6 +153,37 @@ impl<'a> Lowering<'a> {
                 }
             }
         }
+        self.representative_values();
+    }
+
+    /// Keeps, of each variable that only constraints of its own read (the others'
+    /// operands are constants), one value per outcome of those constraints: values
+    /// that no constraint tells apart are the same choice. More than [`MAX_VALUES`]
+    /// left is E0522.
+    fn representative_values(&mut self) {
+        for p in &mut self.param_vars {
+            let reading: Vec<&Expr> =
+                self.param_guards.iter().map(|g| &g.violated).filter(|e| reads(e, p.var)).collect();
+            if reading.iter().all(|e| reads_only(e, p.var)) {
+                let mut seen = std::collections::BTreeSet::new();
+                p.values.retain(|&v| {
+                    seen.insert(reading.iter().map(|e| eval(e, p.var, v)).collect::<Vec<_>>())
+                });
+            }
+        }
+        for i in 0..self.param_vars.len() {
+            let p = &self.param_vars[i];
+            if p.values.len() > MAX_VALUES {
+                let msg = format!(
+                    "{} is left open by the plan and read by constraints with other open parameters, and its type has {} values, more than the {MAX_VALUES} the controller is given to choose from",
+                    p.origin.what,
+                    p.values.len()
+                );
+                let d = Diagnostic::error("E0522", msg).help("give the parameter in the plan");
+                let d = at(d, &p.origin.clone(), "open parameter");
+                self.diags.push(d);
+            }
+        }
     }
 
     /// The variable of a class of open slots (`members`, `rep` its representative),
@@ -192,24 +231,22 @@ impl<'a> Lowering<'a> {
                 }
             };
         }
-        let (values, lits): (Vec<(i64, String)>, _) = match dom? {
+        let (values, lits): (Vec<i64>, Option<Vec<String>>) = match dom? {
             Dom::Num(lo, hi) if lo > hi => {
                 let msg = format!(
                     "the parameters joined with {named} by equalities have types with no value in common"
                 );
                 return fail(self, "E0524", msg);
             }
-            Dom::Num(lo, hi) if hi - lo >= MAX_VALUES => {
+            Dom::Num(lo, hi) if hi as i128 - lo as i128 >= MAX_RANGE as i128 => {
                 let msg = format!(
-                    "{named} is left open by the plan and read by a constraint, and its type has {} values, more than the {MAX_VALUES} a variable is given",
+                    "{named} is left open by the plan and read by a constraint, and its type has {} values, more than the {MAX_RANGE} examined",
                     hi as i128 - lo as i128 + 1
                 );
                 return fail(self, "E0522", msg);
             }
-            Dom::Num(lo, hi) => ((lo..=hi).map(|v| (v, v.to_string())).collect(), None),
-            Dom::Enum(_, l) => {
-                (l.iter().enumerate().map(|(i, s)| (i as i64, s.clone())).collect(), Some(l))
-            }
+            Dom::Num(lo, hi) => ((lo..=hi).collect(), None),
+            Dom::Enum(_, l) => ((0..l.len() as i64).collect(), Some(l)),
         };
         if values.is_empty() {
             return fail(self, "E0524", format!("the type of {named} has no value"));
@@ -218,7 +255,7 @@ impl<'a> Lowering<'a> {
         while self.net.vars.iter().any(|v| v.name == name) {
             name.push('_');
         }
-        let (min, max) = (values[0].0, values[values.len() - 1].0);
+        let (min, max) = (values[0], values[values.len() - 1]);
         let what = if members.len() > 1 {
             format!("{named} (and the {} parameters equal to it)", members.len() - 1)
         } else {
@@ -226,7 +263,7 @@ impl<'a> Lowering<'a> {
         };
         let origin = Origin { span: origin.span, what };
         let var = self.net.add_var(name, VarKind::Int { min, max }, min, origin.clone());
-        self.param_vars.push(ParamVar { var, values, origin });
+        self.param_vars.push(ParamVar { var, values, lits: lits.clone(), origin });
         Some((var, lits))
     }
 
@@ -294,10 +331,14 @@ impl<'a> Lowering<'a> {
         for (i, p) in self.param_vars.iter().enumerate() {
             let next = locs.get(i + 1).copied().unwrap_or(chosen);
             let var = &self.net.vars[p.var].name;
-            for (code, text) in &p.values {
+            for &code in &p.values {
+                let text = match &p.lits {
+                    Some(l) => l[code as usize].clone(),
+                    None => code.to_string(),
+                };
                 let what = format!("choose {var} = {text} ({})", p.origin.what);
                 let mut e = Edge::new(locs[i], next, true, Origin { span: p.origin.span, what });
-                e.updates.push((p.var, Expr::Int(*code)));
+                e.updates.push((p.var, Expr::Int(code)));
                 aut.edges.push(e);
             }
         }
@@ -396,6 +437,46 @@ fn enum_violation(c: &OpenCheck, operands: &[(i64, Operand)]) -> Result<Option<E
         return Ok((!holds).then_some(Expr::Bool(true)));
     }
     Ok(Some(Expr::bin(broken(c.op), code(a)?, code(b)?)))
+}
+
+/// Does `e` read variable `x`?
+fn reads(e: &Expr, x: VarId) -> bool {
+    let mut found = false;
+    e.visit_vars(&mut |v| found |= v == x);
+    found
+}
+
+/// Does `e` read no variable but `x`?
+fn reads_only(e: &Expr, x: VarId) -> bool {
+    let mut only = true;
+    e.visit_vars(&mut |v| only &= v == x);
+    only
+}
+
+/// The value of a guard of [`violation`] with `x = v` (`None`: overflow, or another
+/// variable).
+fn eval(e: &Expr, x: VarId, v: i64) -> Option<i64> {
+    Some(match e {
+        Expr::Int(c) => *c,
+        Expr::Bool(b) => *b as i64,
+        Expr::Var(y) if *y == x => v,
+        Expr::Bin(op, a, b) => {
+            let (a, b) = (eval(a, x, v)?, eval(b, x, v)?);
+            match op {
+                BinOp::Add => a.checked_add(b)?,
+                BinOp::Sub => a.checked_sub(b)?,
+                BinOp::Mul => a.checked_mul(b)?,
+                BinOp::Eq => (a == b) as i64,
+                BinOp::Ne => (a != b) as i64,
+                BinOp::Lt => (a < b) as i64,
+                BinOp::Le => (a <= b) as i64,
+                BinOp::Gt => (a > b) as i64,
+                BinOp::Ge => (a >= b) as i64,
+                _ => return None,
+            }
+        }
+        _ => return None,
+    })
 }
 
 fn scaled(k: i64, x: VarId) -> Expr {

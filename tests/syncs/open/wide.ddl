@@ -1,0 +1,24 @@
+// Act lies during an On whose parameter is 99990 less, over [0, 100000].
+DOMAIN Open {
+    TEMPORAL_MODULE temporal_module = [0, 100], 100;
+    PAR_TYPE NumericParameterType num = [0, 100000];
+    COMP_TYPE SingletonStateVariable RType (Idle(), Act(num), Rest()) {
+        VALUE Idle() [1, 30] MEETS { Act(?a); }
+        VALUE Act(?a) [1, 30] MEETS { Rest(); }
+        VALUE Rest() [0, +INF] MEETS { Idle(); }
+    }
+    COMP_TYPE SingletonStateVariable TType (Off(), On(num), Rest()) {
+        VALUE Off() [1, 30] MEETS { On(?b); }
+        VALUE On(?b) [1, +INF] MEETS { Off(); Rest(); }
+        VALUE Rest() [0, +INF] MEETS { Off(); }
+    }
+    COMPONENT R {FLEXIBLE r(functional)} : RType;
+    COMPONENT T {FLEXIBLE t(functional)} : TType;
+    SYNCHRONIZE R.r {
+        VALUE Act(?a) {
+            cd T.t.On(?b);
+            DURING [0, +INF] [0, +INF] cd;
+            ?a >= ?b + 99990;
+        }
+    }
+}
