@@ -140,7 +140,9 @@ pub const CODES: &[CodeInfo] = &[
                       duration in the domain (a contingent link), every observed token's end is \
                       given (fixed, or its end bound implied by its start and duration), and \
                       every synchronization of the domain that a token triggers is instantiated \
-                      by relations of the plan that imply one of its bodies, and no parameter \
+                      by relations of the plan that imply one of its bodies (with targets \
+                      whose parameters, where the plan gives them, meet the body's parameter \
+                      constraints), and no parameter \
                       constraint of a synchronization (other than an equality) reads a \
                       parameter the plan leaves open: such parameters are chosen by the \
                       controller, which an STNU cannot express. The notes name the \

@@ -19,7 +19,8 @@
 //! both); nature's values have a finite duration; observed tokens are given as
 //! above; every synchronization a token triggers has a body that the network
 //! implies, with targets among the plan's tokens (the shortest paths of the network
-//! bound each of the body's point constraints); no synchronization constrains
+//! bound each of the body's point constraints) whose parameters, where the plan
+//! gives them, meet the body's parameter constraints; no synchronization constrains
 //! parameters that the plan leaves open beyond equalities (the paper encoding makes
 //! them variables that the controller chooses, `ta::lower::paper`'s `params`).
 
@@ -230,8 +231,26 @@ impl Builder<'_> {
         }
     }
 
-    /// Every synchronization a token triggers is implied by the network.
+    /// The ground parameters of each token, `None` where the plan leaves one open.
+    fn token_params(&self) -> Vec<Vec<Option<String>>> {
+        let r = self.resolved;
+        (0..r.timeline_of_token.len())
+            .map(|g| {
+                let Some(v) = r.value_of_token[g] else { return Vec::new() };
+                let sv = r.sv_of_timeline[r.timeline_of_token[g]];
+                let arity = self.domain.state_vars[sv].values[v].params.len();
+                match &r.params_of_token[g] {
+                    p if p.len() == arity => p.iter().cloned().map(Some).collect(),
+                    _ => vec![None; arity],
+                }
+            })
+            .collect()
+    }
+
+    /// Every synchronization a token triggers is implied by the network, by a body
+    /// whose parameter constraints the plan's parameters do not break.
     fn check_syncs(&mut self, net: &Network) {
+        let params = self.token_params();
         let mut paths = Paths::new(net);
         let n_tokens = self.resolved.timeline_of_token.len();
         let sv_of = |g: usize| self.resolved.sv_of_timeline[self.resolved.timeline_of_token[g]];
@@ -256,14 +275,14 @@ impl Builder<'_> {
                         .collect();
                     let mut chosen = vec![g];
                     let mut budget = 10_000usize;
-                    self.assign(b, &cands, &mut chosen, &mut paths, &mut budget)
+                    self.assign(b, &cands, &mut chosen, (&mut paths, &params), &mut budget)
                 });
                 if !found {
                     let value = &self.domain.state_vars[s.sv].values[s.value].name;
                     self.reasons.push((
                         self.token_origin(g),
                         format!(
-                            "{} triggers the synchronization of {} `{value}` ({}), and no body of it is implied by the plan's relations",
+                            "{} triggers the synchronization of {} `{value}` ({}), and no body of it is implied by the plan's relations with targets whose parameters meet its constraints",
                             token_name(self.plan, g),
                             self.domain.state_vars[s.sv].qualified_name(),
                             s.origin.what
@@ -299,7 +318,7 @@ impl Builder<'_> {
         body: &crate::ir::SyncBody,
         cands: &[Vec<usize>],
         chosen: &mut Vec<usize>,
-        paths: &mut Paths,
+        (paths, params): (&mut Paths, &[Vec<Option<String>>]),
         budget: &mut usize,
     ) -> bool {
         if *budget == 0 {
@@ -308,6 +327,10 @@ impl Builder<'_> {
         *budget -= 1;
         let i = chosen.len() - 1;
         if i == cands.len() {
+            let (g, targets) = (chosen[0], &chosen[1..]);
+            if crate::ta::lower::paper::body_parameters(body, g, targets, params) == Some(false) {
+                return false;
+            }
             return body.relations.iter().flat_map(|r| &r.constraints).all(|c| {
                 let map = |p: TokenPoint| match p {
                     TokenPoint::Zero => Some(Network::ZERO),
@@ -320,7 +343,7 @@ impl Builder<'_> {
         }
         for &h in &cands[i] {
             chosen.push(h);
-            if self.assign(body, cands, chosen, paths, budget) {
+            if self.assign(body, cands, chosen, (&mut *paths, params), budget) {
                 return true;
             }
             chosen.pop();

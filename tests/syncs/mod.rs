@@ -445,3 +445,27 @@ fn cli_round_trip(domain: &std::path::Path, plan: &std::path::Path) -> String {
     let _ = std::fs::remove_dir_all(&dir);
     String::from_utf8_lossy(&solved.stdout).into_owned()
 }
+
+/// The STNU path reads parameters too: a plan whose given parameters break the only
+/// candidate (`w0520.plan`: Act(5) during an On(3), `?a < ?b`) is no STNU (E0701, the
+/// reason names the parameters), so `auto` does not call it controllable; the same
+/// plan with Act(1) is one.
+#[test]
+fn stnu_recognition_compares_given_parameters() {
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/syncs/codes");
+    let (d, p) = builders::load(&dir.join("less.ddl"), &dir.join("w0520.plan")).unwrap();
+    match tgac::stnu::recognise(&d, &p, &Default::default()) {
+        Err(ds) => {
+            assert_eq!(ds[0].code, "E0701");
+            assert!(format!("{ds:?}").contains("parameters meet its constraints"), "{ds:?}");
+        }
+        Ok(_) => panic!("w0520.plan recognised as an STNU"),
+    }
+    let mut p = p;
+    for t in p.timelines.iter_mut().flat_map(|t| t.tokens.iter_mut()) {
+        if t.params == ["5"] {
+            t.params = vec!["1".into()];
+        }
+    }
+    assert!(tgac::stnu::recognise(&d, &p, &Default::default()).is_ok());
+}

@@ -32,6 +32,8 @@ mod observer;
 mod params;
 mod syncs;
 
+pub use syncs::body_parameters;
+
 /// A condition that must hold when event `at` happens: `since` happened at least `gap` before.
 #[derive(Clone, Debug)]
 struct LowerBound {

@@ -473,6 +473,26 @@ impl<'a> Lowering<'a> {
     }
 }
 
+/// Do the parameters of trigger `g` and the plan's tokens `targets` meet the
+/// constraints of body `b`? `params` as [`Lowering::token_params`] gives them.
+/// `Some` when the plan's parameters decide it, `None` when it depends on parameters
+/// the plan leaves open (equalities the build solves, or constraints the Observer
+/// checks on the controller's choice). For `stnu::recognise`.
+pub fn body_parameters(
+    b: &SyncBody,
+    g: usize,
+    targets: &[usize],
+    params: &[Vec<Option<String>>],
+) -> Option<bool> {
+    match param_check(b, (g, 64 * (params.len() + 1)), targets, params, &[]) {
+        ParamCheck::Holds(n) if n.same.is_empty() && n.value.is_empty() && n.checks.is_empty() => {
+            Some(true)
+        }
+        ParamCheck::Fails => Some(false),
+        _ => None,
+    }
+}
+
 /// Drops the candidates that imply another one (each of whose constraints is at
 /// least as tight as one of the other's, the other asking nothing of open
 /// parameters): `A or B` is `A` when `B` implies `A`. Candidates with the same
