@@ -339,9 +339,10 @@ fn decide(net: &tgac::ta::Network) -> (Verdict, String) {
 /// The cases of `tests/syncs/open/`: plans that leave open parameters which the
 /// synchronizations constrain beyond equalities (`!=`, `<`, `?a + 2 <= ?b`, an equality
 /// chain joined with `!=`). Each says in its comment `expect: VERDICT (domain: FILE)`,
-/// and `choose:`, `names:`, `variables:` lines (see [`OpenCase`]). Each is also
-/// exported to UPPAAL XML and read back with the same verdict, and refused by the STNU
-/// path (E0701, with the reason).
+/// and `choose:`, `names:`, `variables:`, `choices:` lines (see [`OpenCase`]). Each is
+/// also exported to UPPAAL XML and read back with the same verdict (library and
+/// `tgac solve MODEL.xml`), simulated when controllable (`tgac simulate`), and refused
+/// by the STNU path (E0701, with the reason).
 #[test]
 fn open_parameters_are_chosen_by_the_controller() {
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/syncs/open");
@@ -407,6 +408,20 @@ fn open_parameters_are_chosen_by_the_controller() {
         };
         if !out.lines().any(|l| l == want) {
             failures.push(format!("{name}: tgac solve MODEL.xml says {out}"));
+        }
+        // `tgac simulate` plays the choice, then the plan (PLATINUm's syntax)
+        if case.verdict == Verdict::Controllable {
+            let out = std::process::Command::new(env!("CARGO_BIN_EXE_tgac"))
+                .arg("simulate")
+                .args([dir.join(&case.domain), path.clone()])
+                .args(["--runs", "2"])
+                .output()
+                .unwrap();
+            let text = String::from_utf8_lossy(&out.stdout);
+            if !out.status.success() || !text.contains("every constraint met") {
+                let err = String::from_utf8_lossy(&out.stderr);
+                failures.push(format!("{name}: tgac simulate: {text}{err}"));
+            }
         }
         // no STNU, and the reason says why
         if vars > 0 {
