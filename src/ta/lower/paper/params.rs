@@ -167,7 +167,8 @@ impl<'a> Lowering<'a> {
             if reading.iter().all(|e| reads_only(e, p.var)) {
                 let mut seen = std::collections::BTreeSet::new();
                 p.values.retain(|&v| {
-                    seen.insert(reading.iter().map(|e| eval(e, p.var, v)).collect::<Vec<_>>())
+                    let at = |x: VarId| (x == p.var).then_some(v);
+                    seen.insert(reading.iter().map(|e| eval(e, &at)).collect::<Vec<_>>())
                 });
             }
         }
@@ -453,15 +454,15 @@ fn reads_only(e: &Expr, x: VarId) -> bool {
     only
 }
 
-/// The value of a guard of [`violation`] with `x = v` (`None`: overflow, or another
-/// variable).
-fn eval(e: &Expr, x: VarId, v: i64) -> Option<i64> {
+/// The value of a guard of [`violation`] with the variables' values `at` (`None`:
+/// overflow, or a variable without a value).
+fn eval(e: &Expr, at: &dyn Fn(VarId) -> Option<i64>) -> Option<i64> {
     Some(match e {
         Expr::Int(c) => *c,
         Expr::Bool(b) => *b as i64,
-        Expr::Var(y) if *y == x => v,
+        Expr::Var(y) => at(*y)?,
         Expr::Bin(op, a, b) => {
-            let (a, b) = (eval(a, x, v)?, eval(b, x, v)?);
+            let (a, b) = (eval(a, at)?, eval(b, at)?);
             match op {
                 BinOp::Add => a.checked_add(b)?,
                 BinOp::Sub => a.checked_sub(b)?,
@@ -534,4 +535,98 @@ pub(super) fn constraint_text(c: &ParamConstraint) -> String {
         ParamOp::Ge => ">=",
     };
     format!("{} {op} {}", side(1), side(-1))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ta::lower::paper::syncs::evaluate;
+
+    /// `(terms, constant, op)`: `sum(k * var) + constant op 0` over `?x` and `?y`.
+    type Row = (&'static [(i64, &'static str)], i64, ParamOp);
+
+    const ROWS: &[Row] = &[
+        (&[(1, "?x"), (-1, "?y")], 0, ParamOp::Eq),
+        (&[(1, "?x"), (-1, "?y")], 0, ParamOp::Ne),
+        (&[(1, "?x"), (-1, "?y")], 0, ParamOp::Lt),
+        (&[(1, "?x"), (-1, "?y")], 2, ParamOp::Le),
+        (&[(1, "?x"), (-1, "?y")], -1, ParamOp::Gt),
+        (&[(2, "?x"), (3, "?y")], -4, ParamOp::Ge),
+        (&[(-2, "?x"), (1, "?y")], 1, ParamOp::Eq),
+        (&[(1, "?x")], -2, ParamOp::Ne),
+        (&[(3, "?x")], 0, ParamOp::Lt),
+    ];
+
+    /// The guard that says a constraint is broken is the constraint's negation, on
+    /// every value of its variables, and on a constant operand as well.
+    #[test]
+    fn violation_is_the_negated_constraint() {
+        for &(terms, constant, op) in ROWS {
+            let c = ParamConstraint {
+                terms: terms.iter().map(|&(k, v)| (k, v.to_string())).collect(),
+                constant,
+                symbols: Vec::new(),
+                op,
+                origin: Origin::generated("test"),
+            };
+            let check = OpenCheck {
+                terms: c.terms.iter().map(|(k, v)| (*k, Term::Const(v.clone()))).collect(),
+                symbols: Vec::new(),
+                constant,
+                op,
+                trigger: 0,
+                origin: Origin::generated("test"),
+            };
+            let var = |v: &str| if v == "?x" { 0 } else { 1 };
+            for x in -3..=3 {
+                for y in -3..=3 {
+                    let value = |v: &str| Some(if v == "?x" { x } else { y }.to_string());
+                    let holds = evaluate(&c, &value).expect("ground");
+                    // both variables open
+                    let open: Vec<_> =
+                        c.terms.iter().map(|(k, v)| (*k, Operand::Var(var(v), None))).collect();
+                    let e = violation(&check, &open).unwrap().expect("reads variables");
+                    let at = |v: VarId| Some(if v == 0 { x } else { y });
+                    assert_eq!(eval(&e, &at), Some(!holds as i64), "{}", constraint_text(&c));
+                    // ?y given
+                    let given: Vec<_> = c
+                        .terms
+                        .iter()
+                        .map(|(k, v)| match v.as_str() {
+                            "?x" => (*k, Operand::Var(0, None)),
+                            _ => (*k, Operand::Const(y.to_string())),
+                        })
+                        .collect();
+                    let broken = match violation(&check, &given).unwrap() {
+                        None => false,
+                        Some(e) => eval(&e, &at) == Some(1),
+                    };
+                    assert_eq!(broken, !holds, "{} with ?y = {y}", constraint_text(&c));
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn enumerations_compare_by_index() {
+        let check = OpenCheck {
+            terms: vec![(1, Term::Const("?a".into()))],
+            symbols: vec![(-1, "GREEN".into())],
+            constant: 0,
+            op: ParamOp::Ne,
+            trigger: 0,
+            origin: Origin::generated("test"),
+        };
+        let lits = vec!["RED".to_string(), "GREEN".to_string()];
+        let e = violation(&check, &[(1, Operand::Var(0, Some(lits)))]).unwrap().unwrap();
+        assert_eq!(e, Expr::bin(BinOp::Eq, Expr::Var(0), Expr::Int(1)));
+        let c = ParamConstraint {
+            terms: vec![(1, "?x".into()), (-2, "?y".into())],
+            constant: 3,
+            symbols: Vec::new(),
+            op: ParamOp::Le,
+            origin: Origin::generated("test"),
+        };
+        assert_eq!(constraint_text(&c), "?x + 3 <= 2*?y");
+    }
 }
