@@ -278,7 +278,7 @@ fn synchronization_codes() {
         assert!(tgac::diagnostic::lookup(code).is_some(), "{code} explained");
         seen += 1;
     }
-    assert_eq!(seen, 7);
+    assert_eq!(seen, 9);
 }
 
 /// What a case of `tests/syncs/open/` expects, from its comment lines.

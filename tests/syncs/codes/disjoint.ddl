@@ -1,0 +1,26 @@
+// Act's parameter (in [0, 2]) equals On's (in [5, 9]), and differs from 7.
+DOMAIN Codes {
+    TEMPORAL_MODULE temporal_module = [0, 100], 100;
+    PAR_TYPE NumericParameterType low = [0, 2];
+    PAR_TYPE NumericParameterType high = [5, 9];
+    COMP_TYPE SingletonStateVariable RType (Idle(), Act(low), Rest()) {
+        VALUE Idle() [1, 30] MEETS { Act(?a); }
+        VALUE Act(?a) [1, 30] MEETS { Rest(); }
+        VALUE Rest() [0, +INF] MEETS { Idle(); }
+    }
+    COMP_TYPE SingletonStateVariable TType (Off(), On(high), Rest()) {
+        VALUE Off() [1, 30] MEETS { On(?b); }
+        VALUE On(?b) [1, +INF] MEETS { Off(); Rest(); }
+        VALUE Rest() [0, +INF] MEETS { Off(); }
+    }
+    COMPONENT R {FLEXIBLE r(functional)} : RType;
+    COMPONENT T {FLEXIBLE t(functional)} : TType;
+    SYNCHRONIZE R.r {
+        VALUE Act(?a) {
+            cd T.t.On(?b);
+            DURING [0, +INF] [0, +INF] cd;
+            ?a = ?b;
+            ?a != 7;
+        }
+    }
+}
