@@ -117,24 +117,28 @@ pub fn lower_alone(plan: &Plan, opts: &Options) -> (Option<Network>, Vec<Diagnos
 /// The parameter constraints that the Observer of `plan`'s paper encoding checks on
 /// parameters the plan leaves open (the controller chooses them: `Parameters`), and
 /// those it cannot encode (E0522, E0524, with the message); empty when the plan
-/// cannot be lowered for another reason.
+/// cannot be lowered for another reason. Only a constraint other than a plain
+/// equality makes an Observer check, so without one the model is not built.
 pub fn open_parameter_checks(domain: &Domain, plan: &Plan, opts: &Options) -> Vec<Origin> {
+    let constraints = domain.syncs.iter().flat_map(|s| &s.bodies).flat_map(|b| &b.constraints);
+    if constraints.clone().all(|c| syncs::simple_equality(c).is_some()) {
+        return Vec::new();
+    }
+    // the plan as `ta::lower::lower` gives it to the encoding
+    let gapped;
+    let plan = if plan.tokens().all(|(_, t)| t.joined) {
+        plan
+    } else {
+        gapped = super::explicit_gaps(plan);
+        &gapped
+    };
     let (res, diags) = resolve(domain, plan, opts);
     let Some(res) = res.filter(|_| !crate::diagnostic::has_errors(&diags)) else {
         return Vec::new();
     };
     let mut l = Lowering::new(domain, plan, res, opts);
-    // with every parameter of the plan given, only a new token's (after the plan) are
-    // open, and only a constraint other than a plain equality can read them
-    let any_open = l.token_params().iter().flatten().any(Option::is_none)
-        || domain
-            .syncs
-            .iter()
-            .flat_map(|s| &s.bodies)
-            .flat_map(|b| &b.constraints)
-            .any(|c| syncs::simple_equality(c).is_none());
     l.check_transitions();
-    if !any_open || crate::diagnostic::has_errors(&l.diags) {
+    if crate::diagnostic::has_errors(&l.diags) {
         return Vec::new();
     }
     l.build();

@@ -300,7 +300,7 @@ impl<'a> Lowering<'a> {
     }
 
     /// The ground parameters of each token, `None` where the plan leaves one open.
-    pub(super) fn token_params(&self) -> Vec<Vec<Option<String>>> {
+    fn token_params(&self) -> Vec<Vec<Option<String>>> {
         self.plan
             .tokens()
             .enumerate()
