@@ -206,8 +206,9 @@ fn vars_json(net: &Network, d: &Discrete) -> Value {
 /// The strategy explained on the plan: each state by the origins of its locations,
 /// each rule as what to do (the origins of the edges) and when.
 /// The parameters the paper encoding's `Parameters` automaton has chosen in `disc`
-/// (`par_1_1 = 3, ...`): the variables its edges set, except those set on edges it
-/// can still take.
+/// (`par_1_1 = 3, par_4_1 = GREEN`): the variables its edges set, except those set on
+/// edges it can still take; a value as the edge that chose it names it (`choose
+/// par_4_1 = GREEN`).
 fn chosen_parameters(net: &crate::ta::Network, disc: &super::semantics::Discrete) -> String {
     let Some(a) = net.find_automaton("Parameters") else { return String::new() };
     let aut = &net.automata[a];
@@ -234,8 +235,13 @@ fn chosen_parameters(net: &crate::ta::Network, disc: &super::semantics::Discrete
         }
     }
     vars.retain(|v| !later.contains(v));
-    let shown: Vec<String> =
-        vars.iter().map(|&v| format!("{} = {}", net.vars[v].name, disc.vars[v])).collect();
+    let text = |v: usize| {
+        let chose = |e: &&crate::ta::Edge| e.updates == [(v, crate::ta::Expr::Int(disc.vars[v]))];
+        let named =
+            aut.edges.iter().find(chose).and_then(|e| e.origin.what.strip_prefix("choose "));
+        named.map_or_else(|| format!("{} = {}", net.vars[v].name, disc.vars[v]), str::to_string)
+    };
+    let shown: Vec<String> = vars.iter().map(|&v| text(v)).collect();
     shown.join(", ")
 }
 

@@ -337,7 +337,8 @@ impl<'a> Lowering<'a> {
                     Some(l) => l[code as usize].clone(),
                     None => code.to_string(),
                 };
-                let what = format!("choose {var} = {text} ({})", p.origin.what);
+                // the readable strategy shows `VAR = TEXT` after the choice (`print`)
+                let what = format!("choose {var} = {text}");
                 let mut e = Edge::new(locs[i], next, true, Origin { span: p.origin.span, what });
                 e.updates.push((p.var, Expr::Int(code)));
                 aut.edges.push(e);
