@@ -22,9 +22,10 @@
 //!    requirements, checked exactly as the plan's relations are (deadline edges of the
 //!    Observer, lower bounds at the moves, nature's moves split into good and violating
 //!    edges), and its constraints on open parameters become Observer guards (also when
-//!    the one candidate left is implied but for its parameters); if none is left, the synchronization fails in every run and the Observer
-//!    gets an unguarded edge to `ERR` (W0520); if several are left, the disjunction is
-//!    not encoded and the build fails (E0520).
+//!    the one candidate left is implied but for its parameters); if none is left, the
+//!    synchronization fails in every run and the Observer gets an unguarded edge to
+//!    `ERR` (W0520); if several are left, the disjunction is not encoded and the build
+//!    fails (E0520).
 //!
 //! See `docs/encoding.md`, "Domain synchronizations", for why each step is exact.
 
