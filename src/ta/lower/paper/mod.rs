@@ -29,7 +29,10 @@ use std::collections::BTreeMap;
 
 mod alone;
 mod observer;
+mod params;
 mod syncs;
+
+pub use syncs::body_parameters;
 
 /// A condition that must hold when event `at` happens: `since` happened at least `gap` before.
 #[derive(Clone, Debug)]
@@ -81,6 +84,10 @@ struct Lowering<'a> {
     /// Synchronizations that no choice of the plan's tokens meets: an unguarded
     /// Observer edge to `ERR` each (see `syncs`).
     broken: Vec<Origin>,
+    /// The open parameters that constraints read, chosen by the controller, and the
+    /// constraints the Observer checks on them (see `params`).
+    param_vars: Vec<params::ParamVar>,
+    param_guards: Vec<params::ParamGuard>,
     lower_bounds: Vec<LowerBound>,
     deadlines: Vec<Deadline>,
     event_clock: BTreeMap<Event, ClockId>,
@@ -105,6 +112,42 @@ pub fn lower_alone(plan: &Plan, opts: &Options) -> (Option<Network>, Vec<Diagnos
         return (None, diags);
     }
     lower_resolved(&domain, plan, res, diags, opts)
+}
+
+/// The parameter constraints that the Observer of `plan`'s paper encoding checks on
+/// parameters the plan leaves open (the controller chooses them: `Parameters`), and
+/// those it cannot encode (E0522, E0524, with the message); empty when the plan
+/// cannot be lowered for another reason. Only a constraint other than a plain
+/// equality makes an Observer check, so without one the model is not built.
+pub fn open_parameter_checks(domain: &Domain, plan: &Plan, opts: &Options) -> Vec<Origin> {
+    let constraints = domain.syncs.iter().flat_map(|s| &s.bodies).flat_map(|b| &b.constraints);
+    if constraints.clone().all(|c| syncs::simple_equality(c).is_some()) {
+        return Vec::new();
+    }
+    // the plan as `ta::lower::lower` gives it to the encoding
+    let gapped;
+    let plan = if plan.tokens().all(|(_, t)| t.joined) {
+        plan
+    } else {
+        gapped = super::explicit_gaps(plan);
+        &gapped
+    };
+    let (res, diags) = resolve(domain, plan, opts);
+    let Some(res) = res.filter(|_| !crate::diagnostic::has_errors(&diags)) else {
+        return Vec::new();
+    };
+    let mut l = Lowering::new(domain, plan, res, opts);
+    l.check_transitions();
+    if crate::diagnostic::has_errors(&l.diags) {
+        return Vec::new();
+    }
+    l.build();
+    let mut out = l.parameter_guards();
+    for d in l.diags.iter().filter(|d| d.code == "E0522" || d.code == "E0524") {
+        let span = d.labels.iter().find(|x| x.primary).map(|x| x.span);
+        out.push(Origin { span, what: format!("{} ({})", d.message, d.code) });
+    }
+    out
 }
 
 fn lower_resolved(
@@ -158,6 +201,8 @@ impl<'a> Lowering<'a> {
             release: BTreeMap::new(),
             violation: None,
             broken: Vec::new(),
+            param_vars: Vec::new(),
+            param_guards: Vec::new(),
             lower_bounds: Vec::new(),
             deadlines: Vec::new(),
             event_clock: BTreeMap::new(),
@@ -224,6 +269,7 @@ impl<'a> Lowering<'a> {
             self.plan_edges(tl);
         }
         self.state_vars();
+        self.parameters();
         self.observer();
     }
 
