@@ -19,7 +19,7 @@ use crate::ir;
 pub use codes::CODES;
 use controllability::Controllability;
 pub use model::Model;
-use search::{Choice, Flaw, Node};
+use search::{Choice, Flaw, FlawOrder, Node};
 use serde::Serialize;
 use std::time::{Duration, Instant};
 
@@ -108,7 +108,15 @@ pub fn plan(model: &Model, opts: &mut Options) -> Outcome {
     };
     let mut search = Search { model, opts, stats: &mut stats, started, deepest: None, rng: 0 };
     search.rng = search.opts.seed.unwrap_or(0).wrapping_mul(6364136223846793005) | 1;
-    let result = search.run(root);
+    let result = match search.run(root.clone()) {
+        Err(d) if exhausted(&d) => {
+            // The interleaved order is not complete (see `FlawOrder`): the complete one
+            // decides, within what is left of the limits.
+            search.deepest = None;
+            search.run(Node { order: FlawOrder::SyncsFirst, ..root })
+        }
+        r => r,
+    };
     stats.seconds = started.elapsed().as_secs_f64();
     match result {
         Ok(p) => Outcome { plan: Some(p), stats, diagnostics: diags },
@@ -117,6 +125,11 @@ pub fn plan(model: &Model, opts: &mut Options) -> Outcome {
             Outcome { plan: None, stats, diagnostics: diags }
         }
     }
+}
+
+/// Whether a search ended because it had no node left (E0903, E0905), not at a limit.
+fn exhausted(d: &[Diagnostic]) -> bool {
+    matches!(d, [d] if d.code == "E0903" || d.code == "E0905")
 }
 
 /// Goals that cannot be met whatever the search does: E0901, E0902.

@@ -67,6 +67,24 @@ pub struct Node {
     pub work: Option<SyncWork>,
     /// A point fixed at time 0.
     pub zero: Point,
+    /// The order of the flaws after binding and scheduling.
+    pub order: FlawOrder,
+}
+
+/// The order in which pending synchronizations and timeline gaps are taken.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum FlawOrder {
+    /// Synchronizations and the gaps between two tokens together, earliest first, then
+    /// the heads and tails: the first part of the plan tightens the network before a
+    /// later part is chosen (fast on the GOAC grid), but a gap filled before a later
+    /// synchronization makes its token leaves no free place inside it.
+    #[default]
+    Interleaved,
+    /// Every pending synchronization first (in token order), then the gaps, heads and
+    /// tails, earliest first: every token exists before any gap is filled, so the
+    /// search is complete over its resolvers. Tried when the interleaved search is
+    /// exhausted.
+    SyncsFirst,
 }
 
 /// A flaw of a partial plan.
@@ -131,6 +149,7 @@ impl Node {
             relations: Vec::new(),
             work: None,
             zero,
+            order: FlawOrder::default(),
         }
     }
 
@@ -369,6 +388,12 @@ impl Node {
         if let Some((i, _)) = self.toks.iter().enumerate().find(|(_, t)| live(t) && !t.placed) {
             return Some(Flaw::Schedule(i));
         }
+        if self.order == FlawOrder::SyncsFirst
+            && let Some((i, _)) =
+                self.toks.iter().enumerate().find(|(_, t)| live(t) && t.placed && !t.synced)
+        {
+            return Some(Flaw::Sync(i));
+        }
         let mut best: Option<(i64, Flaw)> = None;
         let consider = |best: &mut Option<(i64, Flaw)>, time: i64, f: Flaw| {
             if best.is_none_or(|(b, _)| time < b) {
@@ -387,7 +412,7 @@ impl Node {
                 }
             }
         }
-        if best.is_some() {
+        if best.is_some() && self.order == FlawOrder::Interleaved {
             return best.map(|(_, f)| f);
         }
         for (sv, seq) in self.seqs.iter().enumerate() {
