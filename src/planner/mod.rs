@@ -19,7 +19,7 @@ use crate::ir;
 pub use codes::CODES;
 use controllability::Controllability;
 pub use model::Model;
-use search::{Choice, Flaw, Node};
+use search::{Choice, Flaw, FlawOrder, Node};
 use serde::Serialize;
 use std::time::{Duration, Instant};
 
@@ -58,6 +58,9 @@ pub struct Stats {
     pub dc_seconds: f64,
     /// Bound tightenings of the temporal network.
     pub propagations: u64,
+    /// Needless tokens of the plan returned (`output::detours`: a move to where the
+    /// robot already is); least commitment keeps it at 0 on the GOAC grid.
+    pub detours: u64,
     pub seconds: f64,
 }
 
@@ -105,7 +108,15 @@ pub fn plan(model: &Model, opts: &mut Options) -> Outcome {
     };
     let mut search = Search { model, opts, stats: &mut stats, started, deepest: None, rng: 0 };
     search.rng = search.opts.seed.unwrap_or(0).wrapping_mul(6364136223846793005) | 1;
-    let result = search.run(root);
+    let result = match search.run(root.clone()) {
+        Err(d) if exhausted(&d) => {
+            // The interleaved order is not complete (see `FlawOrder`): the complete one
+            // decides, within what is left of the limits.
+            search.deepest = None;
+            search.run(Node { order: FlawOrder::SyncsFirst, ..root })
+        }
+        r => r,
+    };
     stats.seconds = started.elapsed().as_secs_f64();
     match result {
         Ok(p) => Outcome { plan: Some(p), stats, diagnostics: diags },
@@ -114,6 +125,11 @@ pub fn plan(model: &Model, opts: &mut Options) -> Outcome {
             Outcome { plan: None, stats, diagnostics: diags }
         }
     }
+}
+
+/// Whether a search ended because it had no node left (E0903, E0905), not at a limit.
+fn exhausted(d: &[Diagnostic]) -> bool {
+    matches!(d, [d] if d.code == "E0903" || d.code == "E0905")
 }
 
 /// Goals that cannot be met whatever the search does: E0901, E0902.
@@ -508,6 +524,7 @@ impl Search<'_, '_, '_> {
         let nature =
             |sv: usize, v: usize| !crate::ta::lower::value_controllable(&m.domain, sv, v, &opts);
         let plan = output::write(m, node, &self.opts.name, &nature);
+        self.stats.detours = output::detours(m, node) as u64;
         if self.opts.accept_uncontrollable {
             return Ok(Some(Planned { plan, executable: Executable::NotChecked }));
         }

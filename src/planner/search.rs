@@ -3,12 +3,13 @@
 //! taken in a fixed order — a synchronization being instantiated (bind its next
 //! token variable), a token not yet on its timeline (scheduling: unify a goal with a
 //! token, or insert the token at a free place; done as soon as a token is made, so
-//! that the network knows its place before other choices), a token whose
-//! synchronization is pending (choose a body), then the gaps of the timelines (the head, between two tokens, the
-//! tail: a direct transition or a path of transitions). Every resolver is applied to a
+//! that the network knows its place before other choices), then, earliest first, a
+//! token whose synchronization is pending (choose a body) or a gap between two tokens
+//! of a timeline (a direct transition or a path of transitions), and last the head
+//! and the tail of each timeline. Every resolver is applied to a
 //! copy of the node; a copy whose network or store becomes inconsistent is pruned.
 //! The search is a depth-first backtracking over the resolvers, ordered by the
-//! heuristics of [`order`].
+//! heuristics of `Search::children` in the planner's module.
 
 use super::model::{Model, PCons, PTerm, Scope};
 use super::params::{Params, Var};
@@ -66,6 +67,24 @@ pub struct Node {
     pub work: Option<SyncWork>,
     /// A point fixed at time 0.
     pub zero: Point,
+    /// The order of the flaws after binding and scheduling.
+    pub order: FlawOrder,
+}
+
+/// The order in which pending synchronizations and timeline gaps are taken.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum FlawOrder {
+    /// Synchronizations and the gaps between two tokens together, earliest first, then
+    /// the heads and tails: the first part of the plan tightens the network before a
+    /// later part is chosen (fast on the GOAC grid), but a gap filled before a later
+    /// synchronization makes its token leaves no free place inside it.
+    #[default]
+    Interleaved,
+    /// Every pending synchronization first (in token order), then the gaps, heads and
+    /// tails, earliest first: every token exists before any gap is filled, so the
+    /// search is complete over its resolvers. Tried when the interleaved search is
+    /// exhausted.
+    SyncsFirst,
 }
 
 /// A flaw of a partial plan.
@@ -130,6 +149,7 @@ impl Node {
             relations: Vec::new(),
             work: None,
             zero,
+            order: FlawOrder::default(),
         }
     }
 
@@ -327,21 +347,39 @@ impl Node {
         let prev = pos.checked_sub(1).map(|p| seq[p]);
         let next = seq.get(pos).copied();
         if let Some(p) = prev {
-            let gap = m.gap_lower_bound(sv, self.toks[p].value, self.toks[t].value).ok_or(Fail)?;
-            let (e, s) = (self.toks[p].end, self.toks[t].start);
-            self.constrain(e, s, Interval::new(gap, None)).map_err(|_| Fail)?;
+            self.separate(m, p, t)?;
         }
         if let Some(n) = next {
-            let gap = m.gap_lower_bound(sv, self.toks[t].value, self.toks[n].value).ok_or(Fail)?;
-            let (e, s) = (self.toks[t].end, self.toks[n].start);
-            self.constrain(e, s, Interval::new(gap, None)).map_err(|_| Fail)?;
+            self.separate(m, t, n)?;
         }
         self.seqs[sv].insert(pos, t);
         self.toks[t].placed = true;
         Ok(())
     }
 
-    /// The first flaw, in the order of the module's documentation.
+    /// `a` before `b` on their timeline, at least the cheap lower bound of the path of
+    /// transitions between their values apart: its minimum durations in the network and
+    /// in the copy with nature at its minimum, nature's maximum durations in the copy
+    /// with nature at its maximum (where nature's values on the path last their longest).
+    fn separate(&mut self, m: &Model, a: usize, b: usize) -> Result<(), Fail> {
+        let (sv, va, vb) = (self.toks[a].sv, self.toks[a].value, self.toks[b].value);
+        let gap = m.gap_lower_bound(sv, va, vb).ok_or(Fail)?;
+        let (e, s) = (self.toks[a].end, self.toks[b].start);
+        self.constrain(e, s, Interval::new(gap, None)).map_err(|_| Fail)?;
+        if let Some(x) = self.extremes.first_mut() {
+            let gap = m.gap_lower_bound_at_max(sv, va, vb).ok_or(Fail)?;
+            x.constrain(e, s, Interval::new(gap, None)).map_err(|_| Fail)?;
+        }
+        Ok(())
+    }
+
+    /// The first flaw, in the order of the module's documentation: the pending
+    /// synchronizations and the gaps between two tokens of a timeline are taken
+    /// together, earliest first (a synchronization at its trigger's earliest start, a
+    /// gap at the earliest end of the token before it; a synchronization first on a
+    /// tie), so that the transitions and synchronizations of the first part of the plan
+    /// tighten the network before any choice about a later part is made; the heads
+    /// and tails of the timelines come last, earliest first.
     pub fn next_flaw(&self) -> Option<Flaw> {
         if let Some(w) = &self.work {
             return Some(Flaw::Bind(w.trigger));
@@ -350,30 +388,40 @@ impl Node {
         if let Some((i, _)) = self.toks.iter().enumerate().find(|(_, t)| live(t) && !t.placed) {
             return Some(Flaw::Schedule(i));
         }
-        if let Some((i, _)) =
-            self.toks.iter().enumerate().find(|(_, t)| live(t) && t.placed && !t.synced)
+        if self.order == FlawOrder::SyncsFirst
+            && let Some((i, _)) =
+                self.toks.iter().enumerate().find(|(_, t)| live(t) && t.placed && !t.synced)
         {
             return Some(Flaw::Sync(i));
         }
         let mut best: Option<(i64, Flaw)> = None;
-        let mut consider = |time: i64, f: Flaw| {
+        let consider = |best: &mut Option<(i64, Flaw)>, time: i64, f: Flaw| {
             if best.is_none_or(|(b, _)| time < b) {
-                best = Some((time, f));
+                *best = Some((time, f));
             }
         };
-        for (sv, seq) in self.seqs.iter().enumerate() {
-            let Some(&first) = seq.first() else { continue };
-            if !self.head_done[sv] {
-                consider(self.stn.bounds(self.toks[first].start).lb, Flaw::Head(sv));
+        for (i, t) in self.toks.iter().enumerate() {
+            if live(&t) && t.placed && !t.synced {
+                consider(&mut best, self.stn.bounds(t.start).lb, Flaw::Sync(i));
             }
-            for (i, &a) in seq.iter().enumerate().take(seq.len() - 1) {
+        }
+        for (sv, seq) in self.seqs.iter().enumerate() {
+            for (i, &a) in seq.iter().enumerate().take(seq.len().saturating_sub(1)) {
                 if !self.toks[a].meets_next {
-                    consider(self.stn.bounds(self.toks[a].end).lb, Flaw::Gap(sv, i));
+                    consider(&mut best, self.stn.bounds(self.toks[a].end).lb, Flaw::Gap(sv, i));
                 }
             }
+        }
+        if best.is_some() && self.order == FlawOrder::Interleaved {
+            return best.map(|(_, f)| f);
+        }
+        for (sv, seq) in self.seqs.iter().enumerate() {
+            let (Some(&first), Some(&last)) = (seq.first(), seq.last()) else { continue };
+            if !self.head_done[sv] {
+                consider(&mut best, self.stn.bounds(self.toks[first].start).lb, Flaw::Head(sv));
+            }
             if !self.tail_done[sv] {
-                let last = *seq.last().expect("non-empty");
-                consider(self.stn.bounds(self.toks[last].end).lb, Flaw::Tail(sv));
+                consider(&mut best, self.stn.bounds(self.toks[last].end).lb, Flaw::Tail(sv));
             }
         }
         best.map(|(_, f)| f)
