@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Runs the fuzz targets one after the other (default: all), RUNS inputs each
-# (default 1,000,000) or for SECONDS each when that is set, nice'd, one job, 2 s
-# and 2 GiB per input; prints for each target the inputs run, the time, the peak
-# memory and the findings. Logs go to fuzz/logs/<target>.log (not committed).
+# (default 1,000,000) or for SECONDS_EACH each when that is set, nice'd, in the
+# foreground process, 2 s and 2 GiB per input; prints for each target the inputs run,
+# the time, the CPU time per input, the peak memory and the findings. Logs go to
+# fuzz/logs/<target>.log (not committed).
 # Seeds: run fuzz/seed.sh first.
 set -uo pipefail
 cd "$(dirname "$0")"
