@@ -486,9 +486,9 @@ impl<'n> Game<'n> {
         }
     }
 
-    /// Per move of `d`: whether it is nature's and leads into the sink.
-    pub(super) fn to_sink(&self, d: usize) -> Vec<bool> {
-        self.ds[d].to_sink.clone()
+    /// Whether move `mi` of `d` is nature's and leads into the sink.
+    pub(super) fn to_sink(&self, d: usize, mi: usize) -> bool {
+        self.ds[d].to_sink[mi]
     }
 
     /// The part of a zone (a hull) that is explored further: the zone without the points where
@@ -516,12 +516,11 @@ impl<'n> Game<'n> {
         }
         let mut succ = Vec::new();
         let mut posts = Vec::new();
-        let to_sink = self.to_sink(d);
         let live = self.live_part(d, &zone);
-        for (mi, &sink_move) in to_sink.iter().enumerate() {
+        for mi in 0..self.ds[d].moves.len() {
             // Nature's moves into the sink from the whole zone, the others from its
             // live part (as in the backward algorithm).
-            let from = if sink_move { &zone } else { &live };
+            let from = if self.to_sink(d, mi) { &zone } else { &live };
             let Some(mut z2) = self.sys.post(&self.ds[d].moves[mi], from) else { continue };
             let target = self.ds[d].moves[mi].target.clone();
             let t = self.intern(target)?;

@@ -105,12 +105,11 @@ impl<'n> Game<'n> {
         let hull = self.syms[d].zone.clone();
         let mut succ = Vec::new();
         if !self.terminal(d, &hull) {
-            let to_sink = self.to_sink(d);
             let live = self.live_part(d, &hull);
-            for (mi, &sink_move) in to_sink.iter().enumerate() {
+            for mi in 0..self.ds[d].moves.len() {
                 // Nature's moves into the sink are taken from the whole hull (they
                 // decide the points they leave), the others from its live part.
-                let from = if sink_move { &hull } else { &live };
+                let from = if self.to_sink(d, mi) { &hull } else { &live };
                 let Some(z) = self.sys.post(&self.ds[d].moves[mi], from) else { continue };
                 let t = self.intern_hull(self.ds[d].moves[mi].target.clone())?;
                 succ.push((mi, t));
