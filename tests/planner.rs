@@ -154,10 +154,11 @@ fn the_rover_plan_checks_and_reads_back_the_same_in_both_syntaxes() {
 }
 
 /// The GOAC grid (`$TGAC_CORPUS/platinum/goac/`): every cell of
-/// `tests/planner/grid.txt` (`CELL EXPECT  // why`) is planned with the paper's
-/// nature and a node limit (so the test stays fast in the debug build), and ends as
-/// expected: `planned` (a dynamically controllable plan that reads back and checks
-/// with no error) or the code it is refused with.
+/// `tests/planner/grid.txt` (`CELL EXPECT NODES [SLACK]  // why`) is planned with the
+/// paper's nature and a node limit (so the test stays fast in the debug build), and ends
+/// as expected: `planned` (a dynamically controllable plan that reads back and checks
+/// with no error, and leaves nature the slack the table says) or the code it is refused
+/// with.
 #[test]
 fn every_goac_cell_plans_or_is_refused_with_its_reason() {
     let Ok(corpus) = std::env::var("TGAC_CORPUS") else {
@@ -174,8 +175,9 @@ fn every_goac_cell_plans_or_is_refused_with_its_reason() {
         let mut words = line.split_whitespace();
         let (Some(spec), Some(expect), Some(limit)) = (words.next(), words.next(), words.next())
         else {
-            panic!("a line is `CELL EXPECT NODES`: {line}");
+            panic!("a line is `CELL EXPECT NODES [SLACK]`: {line}");
         };
+        let slack: Option<i64> = words.next().map(|w| w.parse().unwrap());
         let cells = tgac::bench::parse_cells(spec).unwrap();
         assert_eq!(cells.len(), 1, "{spec}");
         let cell = cells[0];
@@ -197,6 +199,11 @@ fn every_goac_cell_plans_or_is_refused_with_its_reason() {
                 assert_eq!(outcome.stats.detours, 0, "{spec}");
                 let back = tgac::bench::run::reread(&planned.plan, (&d.0, &d.1));
                 assert!(back.is_ok(), "{spec}: {:?}", back.err());
+                if let Some(slack) = slack
+                    && slack != outcome.stats.slack
+                {
+                    failures.push(format!("{spec}: slack {} for {slack}", outcome.stats.slack));
+                }
                 "planned".to_string()
             }
             None => outcome

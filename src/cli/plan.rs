@@ -54,6 +54,10 @@ pub struct SearchArgs {
     /// controllable (as PLATINUm does).
     #[arg(long)]
     pub accept_uncontrollable: bool,
+    /// Keep the first plan found, without the second search for a plan that leaves
+    /// nature more slack.
+    #[arg(long)]
+    pub no_slack_search: bool,
 }
 
 pub fn run(args: Args, session: &mut Session) -> Option<ExitCode> {
@@ -110,7 +114,8 @@ fn report(args: &Args, o: &Outcome) {
                     Executable::NotChecked => "controllability not checked",
                     Executable::NotControllable => "not dynamically controllable",
                 };
-                eprintln!("{status}: {tokens} tokens, {exec}");
+                let slack = o.stats.slack;
+                eprintln!("{status}: {tokens} tokens, {exec}, slack {slack} s for nature");
             } else {
                 eprintln!("{status}");
             }
@@ -219,6 +224,7 @@ pub fn plan_files(
         max_memory: Some(search.limits.memory_bytes()),
         seed: search.seed,
         accept_uncontrollable: search.accept_uncontrollable,
+        no_slack_search: search.no_slack_search,
         name: name.to_string(),
         progress: if tty { Some(&mut hook) } else { None },
     };

@@ -4,7 +4,9 @@
 //! simple temporal network ([`stn`]) and a parameter store ([`params`]), with
 //! complete depth-first backtracking. Plans that nature could break are rejected
 //! by the exact controllability check of [`controllability`] until one holds (or
-//! the first consistent plan is taken with [`Options::accept_uncontrollable`]).
+//! the first consistent plan is taken with [`Options::accept_uncontrollable`]); a
+//! second, bounded search that ranks resolvers by the slack they leave nature then
+//! looks for a controllable plan with more of it (`Search::more_slack`).
 
 mod codes;
 pub mod controllability;
@@ -36,6 +38,8 @@ pub struct Options<'a> {
     pub seed: Option<u64>,
     /// Take the first consistent plan, controllable or not.
     pub accept_uncontrollable: bool,
+    /// Keep the first plan found: no second search for one with more slack for nature.
+    pub no_slack_search: bool,
     /// Name of the plan written.
     pub name: String,
     pub progress: Option<&'a mut dyn FnMut(&Stats)>,
@@ -61,6 +65,13 @@ pub struct Stats {
     /// Needless tokens of the plan returned (`output::detours`: a move to where the
     /// robot already is); least commitment keeps it at 0 on the GOAC grid.
     pub detours: u64,
+    /// The room the plan returned leaves for nature ([`Node::worst_case_slack`]): the
+    /// sum of the widths of its tokens' end windows with nature at its longest.
+    pub slack: i64,
+    /// Partial plans of the second search, for more slack (see [`plan`]).
+    pub slack_nodes: u64,
+    /// Slack gained by it: the plan it found less the first one, 0 when the first is kept.
+    pub slack_gained: i64,
     pub seconds: f64,
 }
 
@@ -106,17 +117,29 @@ pub fn plan(model: &Model, opts: &mut Options) -> Outcome {
         Some(n) => n,
         None => return Outcome { plan: None, stats, diagnostics: diags },
     };
-    let mut search = Search { model, opts, stats: &mut stats, started, deepest: None, rng: 0 };
-    search.rng = search.opts.seed.unwrap_or(0).wrapping_mul(6364136223846793005) | 1;
-    let result = match search.run(root.clone()) {
-        Err(d) if exhausted(&d) => {
-            // The interleaved order is not complete (see `FlawOrder`): the complete one
-            // decides, within what is left of the limits.
-            search.deepest = None;
-            search.run(Node { order: FlawOrder::SyncsFirst, ..root })
-        }
-        r => r,
+    let mut search = Search {
+        model,
+        opts,
+        stats: &mut stats,
+        started,
+        deepest: None,
+        rng: 0,
+        rank: Rank::EarliestFirst,
+        budget: None,
     };
+    search.rng = search.opts.seed.unwrap_or(0).wrapping_mul(6364136223846793005) | 1;
+    let mut root = root;
+    let mut result = search.run(root.clone());
+    if matches!(&result, Err(d) if exhausted(d)) {
+        // The interleaved order is not complete (see `FlawOrder`): the complete one
+        // decides, within what is left of the limits.
+        search.deepest = None;
+        root.order = FlawOrder::SyncsFirst;
+        result = search.run(root.clone());
+    }
+    if let Ok(first) = result {
+        result = Ok(search.more_slack(root, first));
+    }
     stats.seconds = started.elapsed().as_secs_f64();
     match result {
         Ok(p) => Outcome { plan: Some(p), stats, diagnostics: diags },
@@ -383,7 +406,22 @@ struct Search<'m, 'o, 'a> {
     /// The dead end met deepest: (depth, flaw text, goal).
     deepest: Option<(usize, String, Option<usize>)>,
     rng: u64,
+    rank: Rank,
+    /// A cap on `stats.nodes` for this search alone (the slack search's).
+    budget: Option<u64>,
 }
+
+/// How the resolvers of a flaw are ranked, after the tokens they add (fewer first).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Rank {
+    /// The earliest effect first, then the most slack for nature: the first search.
+    EarliestFirst,
+    /// The most slack for nature first ([`Node::worst_case_slack`]), then the earliest.
+    SlackFirst,
+}
+
+/// The slack search may make this many times the partial plans of the first search.
+const SLACK_SEARCH_BUDGET: u64 = 2;
 
 struct Frame {
     children: Vec<Node>,
@@ -441,10 +479,39 @@ impl Search<'_, '_, '_> {
         }
     }
 
+    /// Slack for nature: a second search that ranks the resolvers by the slack they leave
+    /// before their time ([`Rank::SlackFirst`]), within [`SLACK_SEARCH_BUDGET`] times the
+    /// partial plans of the first and what is left of the limits; its plan is kept when it
+    /// leaves nature more slack than `first`. Greedy slack alone is a worse guide to a
+    /// plan than the earliest-first order (on the GOAC grid it loses five of the
+    /// four-window cells within 10 s), hence the first search, and the greedy choices do
+    /// not always add up to more slack, hence the comparison.
+    fn more_slack(&mut self, root: Node, first: Planned) -> Planned {
+        if self.opts.accept_uncontrollable || self.opts.no_slack_search {
+            return first;
+        }
+        let (slack, detours, nodes) = (self.stats.slack, self.stats.detours, self.stats.nodes);
+        self.rank = Rank::SlackFirst;
+        self.budget = Some(nodes.saturating_mul(SLACK_SEARCH_BUDGET + 1));
+        self.deepest = None;
+        let second = self.run(root);
+        self.stats.slack_nodes = self.stats.nodes - nodes;
+        match second {
+            Ok(p) if self.stats.slack > slack => {
+                self.stats.slack_gained = self.stats.slack - slack;
+                p
+            }
+            _ => {
+                (self.stats.slack, self.stats.detours) = (slack, detours);
+                first
+            }
+        }
+    }
+
     /// The consistent children of a flaw, best first.
     fn children(&mut self, node: &Node, flaw: Flaw) -> Vec<Node> {
         let m = self.model;
-        let mut scored: Vec<((usize, i64, u64), Node)> = Vec::new();
+        let mut scored: Vec<((usize, i64, i64, u64), Node)> = Vec::new();
         for c in node.choices(m, flaw) {
             self.stats.nodes += 1;
             let Some(n) = node.apply(m, &c) else {
@@ -454,7 +521,12 @@ impl Search<'_, '_, '_> {
             self.stats.propagations +=
                 n.stn.propagations - node.stn.propagations.min(n.stn.propagations);
             let tie = if self.opts.seed.is_some() { self.next_random() } else { 0 };
-            scored.push(((c.added_tokens(), time_key(&n, &c), tie), n));
+            let slack = -n.worst_case_slack();
+            let key = match self.rank {
+                Rank::EarliestFirst => (c.added_tokens(), time_key(&n, &c), slack, tie),
+                Rank::SlackFirst => (c.added_tokens(), slack, time_key(&n, &c), tie),
+            };
+            scored.push((key, n));
         }
         scored.sort_by_key(|(k, _)| *k);
         scored.into_iter().map(|(_, n)| n).collect()
@@ -485,7 +557,9 @@ impl Search<'_, '_, '_> {
                 "E0613",
                 format!("planning stopped: time limit of {:.1} s reached", elapsed.as_secs_f64()),
             )
-        } else if self.opts.max_nodes.is_some_and(|n| self.stats.nodes >= n) {
+        } else if self.opts.max_nodes.is_some_and(|n| self.stats.nodes >= n)
+            || self.budget.is_some_and(|n| self.stats.nodes >= n)
+        {
             (
                 "E0612",
                 format!("planning stopped: limit of {} partial plans reached", self.stats.nodes),
@@ -525,6 +599,7 @@ impl Search<'_, '_, '_> {
             |sv: usize, v: usize| !crate::ta::lower::value_controllable(&m.domain, sv, v, &opts);
         let plan = output::write(m, node, &self.opts.name, &nature);
         self.stats.detours = output::detours(m, node) as u64;
+        self.stats.slack = node.worst_case_slack();
         if self.opts.accept_uncontrollable {
             return Ok(Some(Planned { plan, executable: Executable::NotChecked }));
         }

@@ -183,6 +183,16 @@ impl Node {
         Ok(())
     }
 
+    /// The room left for nature: the sum over the tokens of the width of the window in
+    /// which each can end, in the network with nature's durations at their maximum (the
+    /// plain network when no value is nature's). Nature's tokens have their longest
+    /// durations there, so what is left is what the controller can still give and take
+    /// when nature takes its longest.
+    pub fn worst_case_slack(&self) -> i64 {
+        let net = self.extremes.first().unwrap_or(&self.stn);
+        self.toks.iter().filter(|t| t.alias.is_none()).map(|t| net.width(t.end)).sum()
+    }
+
     pub fn rep(&self, mut t: usize) -> usize {
         while let Some(a) = self.toks[t].alias {
             t = a;

@@ -43,6 +43,11 @@ impl Stn {
         Interval::new(self.lb[p], Some(self.ub[p]))
     }
 
+    /// `ub − lb` of a point's time: how far it can still move.
+    pub fn width(&self, p: Point) -> i64 {
+        self.ub[p] - self.lb[p]
+    }
+
     /// `p ∈ window` (absolute time).
     pub fn restrict(&mut self, p: Point, window: Interval) -> Result<(), Inconsistent> {
         let mut changed = Vec::new();
