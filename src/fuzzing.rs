@@ -202,7 +202,7 @@ fn finish(
 /// An UPPAAL model as `tgac solve MODEL` reads it: XML when it looks like `<nta>`,
 /// else XTA, its `.q` text after the first NUL byte (the seeds are made so). Every
 /// query is answered with small limits (`control_t*` ones by the time-optimal
-/// solver, whose bisection solves up to about sixty games: 10 ms each).
+/// solver, whose bisection, up to about sixty games, shares the 200 ms).
 fn uppaal_run(id: FileId, session: &mut Session) -> bool {
     let text = session.sources.get(id).text.clone();
     let read = if crate::uppaal::is_xml(&text) {
@@ -235,10 +235,9 @@ fn uppaal_run(id: FileId, session: &mut Session) -> bool {
         return true;
     }
     for q in &model.queries {
-        let ms = if q.time.is_some() { 10 } else { 200 };
         let mut opts = Options {
             max_states: Some(SOLVE_STATES),
-            timeout: Some(Duration::from_millis(ms)),
+            timeout: Some(Duration::from_millis(200)),
             ..Options::default()
         };
         match crate::uppaal::answer(&model.net, q, &mut opts, false) {

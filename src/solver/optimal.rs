@@ -21,6 +21,7 @@ use super::{Decision, Rendered, check};
 use crate::diagnostic::Diagnostic;
 use crate::source::Origin;
 use crate::ta::{Clock, ClockAtom, Network, Prop, Query, Rel};
+use std::time::{Duration, Instant};
 
 /// The largest bound tried before giving up (E0631): the zones' constant limit (E0610).
 pub const MAX_BOUND: i64 = (1 << 29) - 1;
@@ -89,8 +90,37 @@ pub fn not_reachability() -> Diagnostic {
     .help("safety objectives (`A[] p`, `A[ p W q ]`) have no time to minimise")
 }
 
+/// The solves of one time-optimal run share its `--timeout`: each game gets what the
+/// games before it left (the bisection solves up to about sixty), and a time limit is
+/// reported for the whole run.
+struct Run {
+    started: Instant,
+    total: Option<Duration>,
+}
+
+impl Run {
+    fn decide(
+        &self,
+        net: &Network,
+        query: &Query,
+        opts: &mut super::Options,
+        evidence: bool,
+    ) -> Result<Decision, Diagnostic> {
+        opts.timeout = self.total.map(|t| t.saturating_sub(self.started.elapsed()));
+        let decision = super::decide(net, query, opts, evidence);
+        opts.timeout = self.total;
+        Ok(match decision? {
+            Decision::Unknown { limit: Limit::Timeout(_), stats } => {
+                Decision::Unknown { limit: Limit::Timeout(self.started.elapsed()), stats }
+            }
+            d => d,
+        })
+    }
+}
+
 /// Solves `query` on `net` for the least worst-case time to `target` (the goal
-/// when `None`), the goal still being reached.
+/// when `None`), the goal still being reached; `opts`' limits bound the whole run
+/// (a limit reached is the plain decision `Unknown` of the game it stopped).
 pub fn time_optimal(
     net: &Network,
     query: &Query,
@@ -100,64 +130,71 @@ pub fn time_optimal(
     if !matches!(query, Query::Reach { .. } | Query::Until { .. }) {
         return Err(not_reachability());
     }
-    let plain = super::decide(net, query, opts, false)?;
+    let run = Run { started: Instant::now(), total: opts.timeout };
+    let plain = run.decide(net, query, opts, false)?;
     if !matches!(plain, Decision::Decided { verdict: super::Verdict::Controllable, .. }) {
         return Ok(TimeOutcome::Plain(plain));
     }
     let mut solves = 1;
-    let mut wins = |bound: i64, opts: &mut super::Options| -> Result<Option<bool>, Diagnostic> {
-        solves += 1;
-        let (n, q) = with_time(net, query, target, bound)?;
-        Ok(match super::decide(&n, &q, opts, false)? {
-            Decision::Decided { verdict, .. } => Some(verdict == super::Verdict::Controllable),
-            Decision::Unknown { .. } => None,
-        })
-    };
-    let unknown = |opts: &mut super::Options| -> Result<TimeOutcome, Diagnostic> {
-        // Solve the plain game again to report the limit the way `decide` does.
-        super::decide(net, query, opts, false).map(TimeOutcome::Plain)
-    };
+    // Ok(won) when the game of `bound` was decided, Err(the undecided game) at a limit.
+    let mut wins =
+        |bound: i64, opts: &mut super::Options| -> Result<Result<bool, Decision>, Diagnostic> {
+            solves += 1;
+            let (n, q) = with_time(net, query, target, bound)?;
+            Ok(match run.decide(&n, &q, opts, false)? {
+                Decision::Decided { verdict, .. } => Ok(verdict == super::Verdict::Controllable),
+                unknown => Err(unknown),
+            })
+        };
     let mut hi = largest_constant(net).max(1);
     let mut lo = -1;
     loop {
         match wins(hi, opts)? {
-            None => return unknown(opts),
-            Some(true) => break,
-            Some(false) if hi >= MAX_BOUND => {
+            Err(unknown) => return Ok(TimeOutcome::Plain(unknown)),
+            Ok(true) => break,
+            Ok(false) if hi >= MAX_BOUND => {
                 return Err(Diagnostic::error(
                     "E0631",
                     format!("the controller wins, but not within {MAX_BOUND} time units"),
                 )
                 .help("the worst-case time to the goal is unbounded or beyond the zones' range"));
             }
-            Some(false) => (lo, hi) = (hi, (hi * 2).min(MAX_BOUND)),
+            Ok(false) => (lo, hi) = (hi, (hi * 2).min(MAX_BOUND)),
         }
     }
     while hi - lo > 1 {
         let mid = lo + (hi - lo) / 2;
         match wins(mid, opts)? {
-            None => return unknown(opts),
-            Some(true) => hi = mid,
-            Some(false) => lo = mid,
+            Err(unknown) => return Ok(TimeOutcome::Plain(unknown)),
+            Ok(true) => hi = mid,
+            Ok(false) => lo = mid,
         }
     }
     let (n, q) = with_time(net, query, target, hi)?;
-    let Decision::Decided { evidence: Some(evidence), stats, .. } =
-        super::decide(&n, &q, opts, true)?
-    else {
-        return unknown(opts);
+    let (evidence, stats) = match run.decide(&n, &q, opts, true)? {
+        Decision::Decided {
+            verdict: super::Verdict::Controllable,
+            evidence: Some(evidence),
+            stats,
+        } => (evidence, stats),
+        Decision::Decided { .. } => {
+            return Err(Diagnostic::error(
+                "E0632",
+                format!(
+                    "internal error: the game of the time-optimal bound {hi}, won before, gave no controller's strategy"
+                ),
+            )
+            .help("this is a bug of tgac's solver; please report it with the network"));
+        }
+        unknown => return Ok(TimeOutcome::Plain(unknown)),
     };
-    if check_tight(
-        &n,
-        query,
-        target,
-        hi,
-        &evidence.strategy,
-        check::Budget::left(opts, std::time::Duration::ZERO),
-    )?
-    .is_some()
-    {
-        return unknown(opts);
+    let budget = check::Budget::left(opts, run.started.elapsed());
+    if let Some(limit) = check_tight(&n, query, target, hi, &evidence.strategy, budget)? {
+        let limit = match limit {
+            Limit::Timeout(_) => Limit::Timeout(run.started.elapsed()),
+            l => l,
+        };
+        return Ok(TimeOutcome::Plain(Decision::Unknown { limit, stats }));
     }
     Ok(TimeOutcome::Optimal { bound: hi, net: n, query: q, evidence, stats, solves: solves + 1 })
 }
@@ -212,4 +249,47 @@ fn largest_constant(net: &Network) -> i64 {
     let guards =
         net.automata.iter().flat_map(|a| a.edges.iter()).flat_map(|e| e.guard.clocks.iter());
     inv.map(|u| u.bound.abs()).chain(guards.map(|g| g.constant.abs())).max().unwrap_or(0)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ta::builder::NetBuilder;
+
+    /// `l0 -> goal` once `x >= 2`, and a counter `v` that `l0` may count to 50 first
+    /// (enough states for the solver to look at its limits).
+    fn wait_two() -> (Network, Query) {
+        use crate::ta::builder::var_op;
+        use crate::ta::{BinOp, Expr};
+        let mut b = NetBuilder::new("wait");
+        let x = b.clock("x");
+        let v = b.int("v", 0, 50, 0);
+        let a = b.automaton("A");
+        let l0 = b.loc(a, "l0");
+        let goal = b.loc(a, "goal");
+        b.edge(a, l0, goal).when(x, Rel::Ge, 2);
+        let incr = Expr::Bin(BinOp::Add, Box::new(Expr::Var(v)), Box::new(Expr::Int(1)));
+        b.edge(a, l0, l0).data(var_op(v, BinOp::Lt, 50)).set(v, incr);
+        (b.build(), Query::Reach { goal: Prop::At(a, goal) })
+    }
+
+    /// The games of a time-optimal run share its time limit: once the run has spent it,
+    /// the next game stops at once (before, each of the sixty games could take the whole
+    /// limit again), the limit reported is the run's, and `opts` keeps the user's limit.
+    #[test]
+    fn the_games_of_a_run_share_its_time_limit() {
+        let (net, q) = wait_two();
+        let total = Duration::from_millis(50);
+        let mut opts = super::super::Options { timeout: Some(total), ..Default::default() };
+        let fresh = Run { started: Instant::now(), total: None };
+        let decided = fresh.decide(&net, &q, &mut opts, false).unwrap();
+        assert!(matches!(decided, Decision::Decided { .. }));
+        let started = Instant::now().checked_sub(total).expect("the machine has run 50 ms");
+        let spent = Run { started, total: Some(total) };
+        match spent.decide(&net, &q, &mut opts, false).unwrap() {
+            Decision::Unknown { limit: Limit::Timeout(t), .. } => assert!(t >= total, "{t:?}"),
+            _ => panic!("the run's time is spent: no verdict expected"),
+        }
+        assert_eq!(opts.timeout, Some(total));
+    }
 }
