@@ -453,7 +453,7 @@ fn stnu_dispatcher_as_controller() {
 /// text and JSON) and gives the same runs as simulating after a solve, seed for seed;
 /// a file for other inputs (E1013), a counter-play (E1015), a strategy edited so
 /// that it no longer wins (E1014), a malformed file (E1012) and the dispatcher
-/// (E1016) are refused.
+/// (E1016) are refused; the check of the file's strategy stops at `--timeout`.
 #[test]
 fn simulate_from_a_strategy_file() {
     let dir = std::env::temp_dir().join(format!("tgac-simfile-{}", std::process::id()));
@@ -487,6 +487,12 @@ fn simulate_from_a_strategy_file() {
             }
         }
     }
+    // The closed-loop check of the file's strategy runs within the limits: E0613, exit 3.
+    let (ddl, plan) = cases[1];
+    let (status, _, err) =
+        run(&["simulate", ddl, plan, "--strategy", &f("s.txt"), "--timeout", "0"]);
+    assert_eq!(status, Some(3), "{err}");
+    assert!(err.contains("E0613"), "{err}");
     let (ddl, dc) = cases[0];
     let refused = |args: &[&str], code: &str| {
         let (status, _, err) = run(args);

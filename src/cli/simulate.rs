@@ -119,7 +119,10 @@ pub fn run(args: Args, session: &mut Session) -> Option<ExitCode> {
         return None;
     };
     if let Some(path) = &args.strategy {
-        let strategy = stored(&args, path, &net, &query, session)?;
+        let strategy = match stored(&args, path, &net, &query, session) {
+            Ok(s) => s,
+            Err(limit) => return limit.then(|| ExitCode::from(3)),
+        };
         return run_zones(&args, &net, &query, strategy, &p.plan, domain, None, session);
     }
     let mut optimal = None;
@@ -177,31 +180,33 @@ pub fn run(args: Args, session: &mut Session) -> Option<ExitCode> {
     run_zones(&args, net, query, strategy, &p.plan, domain, bound, session)
 }
 
-/// The strategy of `--strategy FILE`, read against the plan's network and checked.
+/// The strategy of `--strategy FILE`, read against the plan's network and checked in
+/// closed loop within `--timeout` and `--max-memory`; `Err(true)` when a limit stopped
+/// the check (exit status 3), `Err(false)` for other errors (reported).
 fn stored(
     args: &Args,
     path: &std::path::Path,
     net: &crate::ta::Network,
     query: &crate::ta::Query,
     session: &mut Session,
-) -> Option<crate::solver::strategy::Strategy> {
+) -> Result<crate::solver::strategy::Strategy, bool> {
     if args.objective == super::solve::ObjectiveArg::Time {
         session.report([Diagnostic::error(
             "E1016",
             "`--strategy FILE` runs the file's strategy of the plan's game; `--objective time` solves another game",
         )
         .help("run the stored time-optimal controller by solving again: `tgac simulate --objective time`")]);
-        return None;
+        return Err(false);
     }
-    let file = super::io::read_source(session, path)?;
+    let file = super::io::read_source(session, path).ok_or(false)?;
     let text = session.sources.get(file).text.clone();
-    match crate::exec::strategy_file::read_checked(file, &text, net, query) {
-        Ok(s) => Some(s),
-        Err(d) => {
-            session.report([d]);
-            None
-        }
-    }
+    let opts: Options = args.limits.options(AlgorithmArg::Auto.algorithm());
+    let budget = crate::solver::check::Budget::left(&opts, std::time::Duration::ZERO);
+    crate::exec::strategy_file::read_checked(file, &text, net, query, budget).map_err(|d| {
+        let limit = ["E0612", "E0613", "E0614"].contains(&d.code.as_str());
+        session.report([d]);
+        limit
+    })
 }
 
 /// Runs the zone strategy `strategy` of `query` on `net` against nature.

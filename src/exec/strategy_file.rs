@@ -39,12 +39,14 @@ pub fn read(file: FileId, text: &str, net: &Network) -> Result<Strategy, Diagnos
 }
 
 /// [`read`], then: the strategy must be the controller's (E1015 for a counter-play)
-/// and win `query` on `net` in closed loop (E1014).
+/// and win `query` on `net` in closed loop (E1014), checked within `budget` (a limit
+/// reached is its code, E0613 or E0614).
 pub fn read_checked(
     file: FileId,
     text: &str,
     net: &Network,
     query: &Query,
+    budget: Budget,
 ) -> Result<Strategy, Diagnostic> {
     let strat = read(file, text, net)?;
     if strat.player == Player::Nature {
@@ -57,8 +59,7 @@ pub fn read_checked(
     }
     let obj = Objective::of(query);
     let sys = System::new(net, &[&obj.goal, &obj.bad])?;
-    let wins = closed_loop_wins(&sys, &obj, &strat, Budget::unlimited())
-        .map_err(Stopped::into_diagnostic)?;
+    let wins = closed_loop_wins(&sys, &obj, &strat, budget).map_err(Stopped::into_diagnostic)?;
     if !wins {
         return Err(Diagnostic::error(
             "E1014",
