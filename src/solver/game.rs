@@ -271,7 +271,7 @@ pub fn solve<'n>(
 pub const AUTO_DISCRETE_CAP: usize = 250_000;
 
 /// `opts` with the time left since `start` (the limits hold for the whole solve).
-fn remaining<'a, 'b>(opts: &'b mut Options<'a>, start: Instant) -> Options<'b> {
+pub(crate) fn remaining<'a, 'b>(opts: &'b mut Options<'a>, start: Instant) -> Options<'b> {
     Options {
         max_states: opts.max_states,
         timeout: opts.timeout.map(|t| t.saturating_sub(start.elapsed())),

@@ -21,7 +21,7 @@ use super::{Decision, Rendered, check};
 use crate::diagnostic::Diagnostic;
 use crate::source::Origin;
 use crate::ta::{Clock, ClockAtom, Network, Prop, Query, Rel};
-use std::time::{Duration, Instant};
+use std::time::Instant;
 
 /// The largest bound tried before giving up (E0631): the zones' constant limit (E0610).
 pub const MAX_BOUND: i64 = (1 << 29) - 1;
@@ -90,12 +90,11 @@ pub fn not_reachability() -> Diagnostic {
     .help("safety objectives (`A[] p`, `A[ p W q ]`) have no time to minimise")
 }
 
-/// The solves of one time-optimal run share its `--timeout`: each game gets what the
-/// games before it left (the bisection solves up to about sixty), and a time limit is
-/// reported for the whole run.
+/// The solves of one time-optimal run share its `--timeout` (`opts.timeout`, the
+/// run's total): each game gets what the games before it left (the bisection solves up
+/// to about sixty), and a time limit is reported for the whole run.
 struct Run {
     started: Instant,
-    total: Option<Duration>,
 }
 
 impl Run {
@@ -106,15 +105,22 @@ impl Run {
         opts: &mut super::Options,
         evidence: bool,
     ) -> Result<Decision, Diagnostic> {
-        opts.timeout = self.total.map(|t| t.saturating_sub(self.started.elapsed()));
-        let decision = super::decide(net, query, opts, evidence);
-        opts.timeout = self.total;
-        Ok(match decision? {
-            Decision::Unknown { limit: Limit::Timeout(_), stats } => {
-                Decision::Unknown { limit: Limit::Timeout(self.started.elapsed()), stats }
+        let mut left = super::game::remaining(opts, self.started);
+        Ok(match super::decide(net, query, &mut left, evidence)? {
+            Decision::Unknown { limit, stats } => {
+                Decision::Unknown { limit: self.of_run(limit), stats }
             }
             d => d,
         })
+    }
+
+    /// A limit reached by one of the run's games, as the run's: a timeout counts the
+    /// run's time.
+    fn of_run(&self, limit: Limit) -> Limit {
+        match limit {
+            Limit::Timeout(_) => Limit::Timeout(self.started.elapsed()),
+            l => l,
+        }
     }
 }
 
@@ -130,7 +136,7 @@ pub fn time_optimal(
     if !matches!(query, Query::Reach { .. } | Query::Until { .. }) {
         return Err(not_reachability());
     }
-    let run = Run { started: Instant::now(), total: opts.timeout };
+    let run = Run { started: Instant::now() };
     let plain = run.decide(net, query, opts, false)?;
     if !matches!(plain, Decision::Decided { verdict: super::Verdict::Controllable, .. }) {
         return Ok(TimeOutcome::Plain(plain));
@@ -190,11 +196,7 @@ pub fn time_optimal(
     };
     let budget = check::Budget::left(opts, run.started.elapsed());
     if let Some(limit) = check_tight(&n, query, target, hi, &evidence.strategy, budget)? {
-        let limit = match limit {
-            Limit::Timeout(_) => Limit::Timeout(run.started.elapsed()),
-            l => l,
-        };
-        return Ok(TimeOutcome::Plain(Decision::Unknown { limit, stats }));
+        return Ok(TimeOutcome::Plain(Decision::Unknown { limit: run.of_run(limit), stats }));
     }
     Ok(TimeOutcome::Optimal { bound: hi, net: n, query: q, evidence, stats, solves: solves + 1 })
 }
@@ -255,6 +257,7 @@ fn largest_constant(net: &Network) -> i64 {
 mod tests {
     use super::*;
     use crate::ta::builder::NetBuilder;
+    use std::time::Duration;
 
     /// `l0 -> goal` once `x >= 2`, and a counter `v` that `l0` may count to 50 first
     /// (enough states for the solver to look at its limits).
@@ -280,12 +283,12 @@ mod tests {
     fn the_games_of_a_run_share_its_time_limit() {
         let (net, q) = wait_two();
         let total = Duration::from_millis(50);
-        let mut opts = super::super::Options { timeout: Some(total), ..Default::default() };
-        let fresh = Run { started: Instant::now(), total: None };
-        let decided = fresh.decide(&net, &q, &mut opts, false).unwrap();
+        let fresh = Run { started: Instant::now() };
+        let decided = fresh.decide(&net, &q, &mut Default::default(), false).unwrap();
         assert!(matches!(decided, Decision::Decided { .. }));
+        let mut opts = super::super::Options { timeout: Some(total), ..Default::default() };
         let started = Instant::now().checked_sub(total).expect("the machine has run 50 ms");
-        let spent = Run { started, total: Some(total) };
+        let spent = Run { started };
         match spent.decide(&net, &q, &mut opts, false).unwrap() {
             Decision::Unknown { limit: Limit::Timeout(t), .. } => assert!(t >= total, "{t:?}"),
             _ => panic!("the run's time is spent: no verdict expected"),
