@@ -15,6 +15,7 @@ use super::solve::AlgorithmArg;
 use crate::diagnostic::Diagnostic;
 use crate::exec::simulate::{self, NatureMode, Report, SimOptions};
 use crate::exec::{PlanModel, Who};
+use crate::solver::check::Stopped;
 use crate::solver::optimal::TimeOutcome;
 use crate::solver::{self, Decision, Options, Verdict};
 use std::path::PathBuf;
@@ -121,7 +122,7 @@ pub fn run(args: Args, session: &mut Session) -> Option<ExitCode> {
     if let Some(path) = &args.strategy {
         let strategy = match stored(&args, path, &net, &query, session) {
             Ok(s) => s,
-            Err(limit) => return limit.then(|| ExitCode::from(3)),
+            Err(code) => return code,
         };
         return run_zones(&args, &net, &query, strategy, &p.plan, domain, None, session);
     }
@@ -181,31 +182,31 @@ pub fn run(args: Args, session: &mut Session) -> Option<ExitCode> {
 }
 
 /// The strategy of `--strategy FILE`, read against the plan's network and checked in
-/// closed loop within `--timeout` and `--max-memory`; `Err(true)` when a limit stopped
-/// the check (exit status 3), `Err(false)` for other errors (reported).
+/// closed loop within `--timeout` and `--max-memory`; `Err(the exit status)` when it
+/// cannot run (reported): 3 when a limit stopped the check.
 fn stored(
     args: &Args,
     path: &std::path::Path,
     net: &crate::ta::Network,
     query: &crate::ta::Query,
     session: &mut Session,
-) -> Result<crate::solver::strategy::Strategy, bool> {
+) -> Result<crate::solver::strategy::Strategy, Option<ExitCode>> {
     if args.objective == super::solve::ObjectiveArg::Time {
         session.report([Diagnostic::error(
             "E1016",
             "`--strategy FILE` runs the file's strategy of the plan's game; `--objective time` solves another game",
         )
         .help("run the stored time-optimal controller by solving again: `tgac simulate --objective time`")]);
-        return Err(false);
+        return Err(None);
     }
-    let file = super::io::read_source(session, path).ok_or(false)?;
+    let file = super::io::read_source(session, path).ok_or(None)?;
     let text = session.sources.get(file).text.clone();
     let opts: Options = args.limits.options(AlgorithmArg::Auto.algorithm());
-    let budget = crate::solver::check::Budget::left(&opts, std::time::Duration::ZERO);
-    crate::exec::strategy_file::read_checked(file, &text, net, query, budget).map_err(|d| {
-        let limit = ["E0612", "E0613", "E0614"].contains(&d.code.as_str());
-        session.report([d]);
-        limit
+    let budget = solver::check::Budget::left(&opts, std::time::Duration::ZERO);
+    crate::exec::strategy_file::read_checked(file, &text, net, query, budget).map_err(|stop| {
+        let code = matches!(stop, Stopped::Limit(_)).then(|| ExitCode::from(3));
+        session.report([stop.into_diagnostic()]);
+        code
     })
 }
 

@@ -39,34 +39,33 @@ pub fn read(file: FileId, text: &str, net: &Network) -> Result<Strategy, Diagnos
 }
 
 /// [`read`], then: the strategy must be the controller's (E1015 for a counter-play)
-/// and win `query` on `net` in closed loop (E1014), checked within `budget` (a limit
-/// reached is its code, E0613 or E0614).
+/// and win `query` on `net` in closed loop (E1014), checked within `budget`
+/// (`Stopped::Limit` when a limit stopped the check).
 pub fn read_checked(
     file: FileId,
     text: &str,
     net: &Network,
     query: &Query,
     budget: Budget,
-) -> Result<Strategy, Diagnostic> {
+) -> Result<Strategy, Stopped> {
     let strat = read(file, text, net)?;
     if strat.player == Player::Nature {
-        return Err(Diagnostic::error(
+        return Err(Stopped::Error(Diagnostic::error(
             "E1015",
             "the strategy file holds nature's counter-play: the plan was not controllable when it was solved",
         )
         .at(Span::new(file, 0, 0), "a counter-play")
-        .help("there is no controller to run; `tgac solve --explain` prints the counter-play"));
+        .help("there is no controller to run; `tgac solve --explain` prints the counter-play")));
     }
     let obj = Objective::of(query);
     let sys = System::new(net, &[&obj.goal, &obj.bad])?;
-    let wins = closed_loop_wins(&sys, &obj, &strat, budget).map_err(Stopped::into_diagnostic)?;
-    if !wins {
-        return Err(Diagnostic::error(
+    if !closed_loop_wins(&sys, &obj, &strat, budget)? {
+        return Err(Stopped::Error(Diagnostic::error(
             "E1014",
             "the strategy of the file does not win the plan's game: some play of its closed loop breaks the plan",
         )
         .at(Span::new(file, 0, 0), "this strategy")
-        .help("the file was written for another plan or domain, another encoding, or edited; solve again"));
+        .help("the file was written for another plan or domain, another encoding, or edited; solve again")));
     }
     Ok(strat)
 }
