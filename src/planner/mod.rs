@@ -113,7 +113,7 @@ pub fn plan(model: &Model, opts: &mut Options) -> Outcome {
     if crate::diagnostic::has_errors(&diags) {
         return Outcome { plan: None, stats, diagnostics: diags };
     }
-    let root = match initial(model, &mut diags) {
+    let mut root = match initial(model, &mut diags) {
         Some(n) => n,
         None => return Outcome { plan: None, stats, diagnostics: diags },
     };
@@ -128,7 +128,6 @@ pub fn plan(model: &Model, opts: &mut Options) -> Outcome {
         budget: None,
     };
     search.rng = search.opts.seed.unwrap_or(0).wrapping_mul(6364136223846793005) | 1;
-    let mut root = root;
     let mut result = search.run(root.clone());
     if matches!(&result, Err(d) if exhausted(d)) {
         // The interleaved order is not complete (see `FlawOrder`): the complete one
