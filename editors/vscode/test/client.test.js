@@ -234,7 +234,14 @@ function initialize(command, args) {
       child.kill();
       reject(new Error('no answer to initialize within 20 s'));
     }, 20000);
+    let answered = false;
     child.on('error', reject);
+    child.on('exit', (code) => {
+      if (!answered) {
+        clearTimeout(timer);
+        reject(new Error(`the server exited (${code}) before answering initialize`));
+      }
+    });
     child.stdout.on('data', (chunk) => {
       buffer = Buffer.concat([buffer, chunk]);
       const text = buffer.toString('utf8');
@@ -244,6 +251,7 @@ function initialize(command, args) {
       const length = Number(header[1]);
       if (buffer.length < Buffer.byteLength(text.slice(0, start)) + length) return;
       clearTimeout(timer);
+      answered = true;
       const body = buffer.subarray(Buffer.byteLength(text.slice(0, start))).subarray(0, length);
       const reply = JSON.parse(body.toString('utf8'));
       const send = (msg) => {
