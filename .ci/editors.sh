@@ -91,6 +91,16 @@ tree_sitter() {
     echo "   (TGAC_CORPUS=$TGAC_CORPUS is not a directory: the corpus is skipped)"
   fi
   TREE_SITTER="$ts" script/parse-all.sh "${dirs[@]}"
+  if ! have nvim && [ "$(id -u)" = 0 ] && have apt-get; then
+    echo "-- installing neovim (apt-get)"
+    apt-get install -y -q neovim >/dev/null 2>&1 || true
+  fi
+  if have nvim; then
+    echo "-- editors/tree-sitter-ddl: the same files in headless Neovim"
+    TREE_SITTER="$ts" script/nvim-check.sh "${dirs[@]}"
+  else
+    echo "-- editors/tree-sitter-ddl: Neovim check skipped (nvim is not installed and cannot be)"
+  fi
   cd "$root"
 }
 
