@@ -31,10 +31,14 @@ vscode() {
     return 0
   fi
   cd "$root/editors/vscode"
-  if ! npm ci --no-audit --no-fund --loglevel=error >/dev/null; then
-    echo "-- editors/vscode: skipped (npm ci failed: no registry?)"
-    cd "$root"
-    return 0
+  if ! npm ci --prefer-offline --no-audit --no-fund --loglevel=error >/dev/null; then
+    if ! npm ping >/dev/null 2>&1; then
+      echo "-- editors/vscode: skipped (npm ci failed and the npm registry cannot be reached)"
+      cd "$root"
+      return 0
+    fi
+    echo "-- editors/vscode: npm ci failed (is package-lock.json in step with package.json?)"
+    return 1
   fi
   echo "-- editors/vscode: grammar tests"
   npx --no-install vscode-tmgrammar-test -c 'test/grammar/*.test.*'
