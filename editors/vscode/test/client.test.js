@@ -2,7 +2,8 @@
 // activation events, and the server command and arguments that extension.js gives the
 // language client, with `vscode` and the client class replaced by recorders (VS Code
 // itself does not run here). With TGAC_BIN set, also starts that command as the client
-// would and checks that it answers `initialize` over stdio.
+// would and talks JSON-RPC to it over stdio: it must answer `initialize`, and publish
+// diagnostics for a broken document of each language opened with the client's ids.
 'use strict';
 
 const test = require('node:test');
@@ -226,54 +227,113 @@ test('a server that cannot start is reported with the setting to fix', async () 
 
 // ---------------------------------------------------------------- the real server
 
-function initialize(command, args) {
-  return new Promise((resolve, reject) => {
-    const child = spawn(command, args, { stdio: ['pipe', 'pipe', 'inherit'] });
-    let buffer = Buffer.alloc(0);
-    const timer = setTimeout(() => {
-      child.kill();
-      reject(new Error('no answer to initialize within 20 s'));
-    }, 20000);
-    let answered = false;
-    child.on('error', reject);
-    child.on('exit', (code) => {
-      if (!answered) {
-        clearTimeout(timer);
-        reject(new Error(`the server exited (${code}) before answering initialize`));
-      }
-    });
-    child.stdout.on('data', (chunk) => {
-      buffer = Buffer.concat([buffer, chunk]);
-      const text = buffer.toString('utf8');
-      const header = text.match(/Content-Length: (\d+)\r\n\r\n/);
-      if (!header) return;
-      const start = header.index + header[0].length;
-      const length = Number(header[1]);
-      if (buffer.length < Buffer.byteLength(text.slice(0, start)) + length) return;
-      clearTimeout(timer);
-      answered = true;
-      const body = buffer.subarray(Buffer.byteLength(text.slice(0, start))).subarray(0, length);
-      const reply = JSON.parse(body.toString('utf8'));
-      const send = (msg) => {
-        const json = JSON.stringify(msg);
-        child.stdin.write(`Content-Length: ${Buffer.byteLength(json)}\r\n\r\n${json}`);
-      };
-      send({ jsonrpc: '2.0', id: 2, method: 'shutdown' });
-      send({ jsonrpc: '2.0', method: 'exit' });
-      child.stdin.end();
-      child.on('exit', () => resolve(reply));
-    });
-    const json = JSON.stringify({
-      jsonrpc: '2.0', id: 1, method: 'initialize',
-      params: { processId: process.pid, rootUri: null, capabilities: {} },
-    });
-    child.stdin.write(`Content-Length: ${Buffer.byteLength(json)}\r\n\r\n${json}`);
+/** A JSON-RPC session over a child's stdio: send(), request() and notifications(method). */
+function session(command, args) {
+  const child = spawn(command, args, { stdio: ['pipe', 'pipe', 'pipe'] });
+  let buffer = Buffer.alloc(0);
+  const pending = new Map();
+  const notes = [];
+  let waiters = [];
+  let exited = null;
+  const fail = (err) => {
+    for (const { reject } of pending.values()) reject(err);
+    pending.clear();
+    waiters.forEach((w) => w.reject(err));
+    waiters = [];
+  };
+  child.on('error', fail);
+  child.on('exit', (code) => {
+    exited = code;
+    fail(new Error(`the server exited (${code})`));
   });
+  child.stdout.on('data', (chunk) => {
+    buffer = Buffer.concat([buffer, chunk]);
+    for (;;) {
+      const headerEnd = buffer.indexOf('\r\n\r\n');
+      if (headerEnd < 0) return;
+      const length = Number(/Content-Length: (\d+)/i.exec(buffer.subarray(0, headerEnd).toString('ascii'))[1]);
+      if (buffer.length < headerEnd + 4 + length) return;
+      const msg = JSON.parse(buffer.subarray(headerEnd + 4, headerEnd + 4 + length).toString('utf8'));
+      buffer = buffer.subarray(headerEnd + 4 + length);
+      if (msg.id !== undefined && pending.has(msg.id)) {
+        pending.get(msg.id).resolve(msg);
+        pending.delete(msg.id);
+      } else if (msg.method) {
+        notes.push(msg);
+        waiters = waiters.filter((w) => !w.check());
+      }
+    }
+  });
+  const send = (msg) => {
+    const json = JSON.stringify({ jsonrpc: '2.0', ...msg });
+    child.stdin.write(`Content-Length: ${Buffer.byteLength(json)}\r\n\r\n${json}`);
+  };
+  let nextId = 1;
+  const request = (method, params) =>
+    new Promise((resolve, reject) => {
+      const id = nextId++;
+      pending.set(id, { resolve, reject });
+      send({ id, method, params });
+    });
+  /** The first notification that satisfies `pred`, waiting for it. */
+  const notification = (pred) =>
+    new Promise((resolve, reject) => {
+      const check = () => {
+        const found = notes.find(pred);
+        if (found) resolve(found);
+        return Boolean(found);
+      };
+      if (!check()) waiters.push({ check, reject });
+    });
+  const close = async () => {
+    if (exited === null) {
+      await request('shutdown', null).catch(() => {});
+      send({ method: 'exit' });
+      child.stdin.end();
+    }
+  };
+  return { send, request, notification, close, child };
 }
 
-test('the command the client runs answers initialize (TGAC_BIN)', { skip: !process.env.TGAC_BIN && 'TGAC_BIN is not set' }, async () => {
+function withTimeout(promise, ms, what) {
+  let timer;
+  const timeout = new Promise((_, reject) => {
+    timer = setTimeout(() => reject(new Error(`${what}: nothing within ${ms / 1000} s`)), ms);
+  });
+  return Promise.race([promise, timeout]).finally(() => clearTimeout(timer));
+}
+
+const serverSkip = !process.env.TGAC_BIN && 'TGAC_BIN is not set';
+
+test('the command the client runs answers initialize and checks each language (TGAC_BIN)', { skip: serverSkip }, async () => {
   const options = extension.serverOptions({ get: (key, dflt) => (key === 'path' ? process.env.TGAC_BIN : dflt) });
-  const reply = await initialize(options.run.command, options.run.args);
-  assert.equal(reply.id, 1);
-  assert.ok(reply.result && reply.result.capabilities, JSON.stringify(reply));
+  const lsp = session(options.run.command, options.run.args);
+  try {
+    const reply = await withTimeout(
+      lsp.request('initialize', { processId: process.pid, rootUri: null, capabilities: {} }),
+      20000,
+      'initialize'
+    );
+    assert.ok(reply.result && reply.result.capabilities, JSON.stringify(reply));
+    lsp.send({ method: 'initialized', params: {} });
+    // One broken document of each language, opened with the language id the client sends.
+    const documents = [
+      ['ddl', 'file:///tmp/tgac-client-test/broken.ddl', 'DOMAIN d {\n    VALUE\n}\n'],
+      ['pdl', 'file:///tmp/tgac-client-test/broken.pdl', 'PROBLEM p (DOMAIN d) {\n    ?x = ;\n}\n'],
+      ['tgac-plan', 'file:///tmp/tgac-client-test/broken.plan', 'horizon = never\n'],
+    ];
+    for (const [languageId, uri, text] of documents) {
+      lsp.send({ method: 'textDocument/didOpen', params: { textDocument: { uri, languageId, version: 1, text } } });
+    }
+    for (const [languageId, uri] of documents) {
+      const note = await withTimeout(
+        lsp.notification((n) => n.method === 'textDocument/publishDiagnostics' && n.params.uri === uri && n.params.diagnostics.length > 0),
+        20000,
+        `diagnostics of the ${languageId} document`
+      );
+      assert.ok(note.params.diagnostics.every((d) => d.range && d.message), languageId);
+    }
+  } finally {
+    await lsp.close();
+  }
 });
