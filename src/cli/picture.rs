@@ -3,7 +3,7 @@
 
 use super::session::Session;
 use crate::ir::Plan;
-use crate::picture::{self, GanttOptions};
+use crate::picture::{self, CounterPlay, GanttOptions};
 use std::path::{Path, PathBuf};
 
 /// The flags every command with a Gantt chart takes.
@@ -28,12 +28,22 @@ impl GanttArgs {
         runs: Vec<Vec<(usize, f64)>>,
         inputs: &[PathBuf],
     ) {
+        self.write_with(session, plan, nature, runs, None, inputs);
+    }
+
+    /// [`GanttArgs::write`] with nature's counter-play marked on the chart.
+    pub fn write_with(
+        &self,
+        session: &mut Session,
+        plan: &Plan,
+        nature: Vec<bool>,
+        runs: Vec<Vec<(usize, f64)>>,
+        counter: Option<CounterPlay>,
+        inputs: &[PathBuf],
+    ) {
         let Some(path) = &self.gantt else { return };
-        let opts = GanttOptions { nature, runs, relations: self.gantt_relations };
-        match picture::gantt(plan, &opts) {
-            Ok(svg) => write(session, path, &svg, inputs),
-            Err(d) => session.report([d]),
-        }
+        let opts = GanttOptions { nature, runs, relations: self.gantt_relations, counter };
+        write(session, path, &picture::gantt(plan, &opts), inputs);
     }
 }
 

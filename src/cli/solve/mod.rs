@@ -8,6 +8,7 @@
 //! 4 when the verdict (of some query) is `not controllable`.
 
 mod args;
+mod counter;
 mod stnu;
 mod uppaal;
 mod verdicts;
@@ -16,6 +17,7 @@ use crate::cli::args::{AlgorithmArg, Format, ObjectiveArg, StrategyFormat};
 use crate::cli::outputs::{SolveOutput, UnknownVerdict, ZoneEvidence, ZoneVerdict};
 use crate::cli::session::{ErrorFormat, Session};
 use crate::diagnostic::Diagnostic;
+use crate::picture;
 use crate::solver::{self, Decision, Options, Stats, Verdict};
 use crate::ta::{Network, Query};
 pub use args::Args;
@@ -65,17 +67,31 @@ fn solve_inputs(args: Args, session: &mut Session) -> Option<ExitCode> {
     if session.has_errors() {
         return None;
     }
-    let time = args.objective == ObjectiveArg::Time;
-    if loaded.plans.len() == 1 {
-        gantt(&args, &loaded, session);
-    } else if args.gantt.gantt.is_some() {
+    if loaded.plans.len() != 1 && args.gantt.gantt.is_some() {
         session.report([Diagnostic::warning(
             "W1001",
             "--gantt draws a plan; a network file has none",
         )]);
     }
+    let mut counter = None;
+    let code = solve_loaded(&args, &loaded, session, &mut counter);
+    if loaded.plans.len() == 1 {
+        gantt(&args, &loaded, counter, session);
+    }
+    code
+}
+
+/// Solves what was loaded; on a plan that is not controllable, nature's counter-play
+/// goes into `counter`.
+fn solve_loaded(
+    args: &Args,
+    loaded: &super::load::Loaded,
+    session: &mut Session,
+    counter: &mut Option<picture::CounterPlay>,
+) -> Option<ExitCode> {
+    let time = args.objective == ObjectiveArg::Time;
     // The time objective is solved on zones.
-    if !time && let Some(done) = stnu::run(&args, &loaded, session) {
+    if !time && let Some(done) = stnu::run(args, loaded, session, counter) {
         return done;
     }
     if args.strategy_format == Some(StrategyFormat::Dispatcher) {
@@ -85,7 +101,7 @@ fn solve_inputs(args: Args, session: &mut Session) -> Option<ExitCode> {
         )]);
         return None;
     }
-    let net = network_of(&loaded, args.files.len(), &args.lowering.options(), session)?;
+    let net = network_of(loaded, args.files.len(), &args.lowering.options(), session)?;
     let query = match pick_query(&net, args.query) {
         Ok(q) => q.clone(),
         Err(d) => {
@@ -93,7 +109,7 @@ fn solve_inputs(args: Args, session: &mut Session) -> Option<ExitCode> {
             return None;
         }
     };
-    let evidence = args.strategy.is_some() || args.explain;
+    let evidence = args.strategy.is_some() || args.explain || args.gantt.gantt.is_some();
     let shown = progress_shown(session);
     if time {
         let target = match loaded.plans.as_slice() {
@@ -104,7 +120,7 @@ fn solve_inputs(args: Args, session: &mut Session) -> Option<ExitCode> {
             solver::optimal::time_optimal(&net, &query, target.as_ref(), opts)
         });
         return match outcome {
-            Ok(solver::optimal::TimeOutcome::Plain(d)) => report(&args, &d, None, session),
+            Ok(solver::optimal::TimeOutcome::Plain(d)) => report(args, &d, None, session),
             Ok(solver::optimal::TimeOutcome::Optimal {
                 bound,
                 evidence: ev,
@@ -117,7 +133,7 @@ fn solve_inputs(args: Args, session: &mut Session) -> Option<ExitCode> {
                     stats,
                     evidence: evidence.then_some(ev),
                 };
-                report(&args, &d, Some((bound, solves)), session)
+                report(args, &d, Some((bound, solves)), session)
             }
             Err(d) => {
                 let internal = d.code == "E0606" || d.code == "E0632";
@@ -143,18 +159,29 @@ fn solve_inputs(args: Args, session: &mut Session) -> Option<ExitCode> {
             });
         }
     };
-    let code = report(&args, &decision, None, session);
+    let code = report(args, &decision, None, session);
+    if let (Decision::Decided { verdict: Verdict::NotControllable, evidence: Some(ev), .. }, [p]) =
+        (&decision, loaded.plans.as_slice())
+    {
+        *counter = Some(counter::of_strategy(&net, &p.plan, &ev.strategy, &ev.explained));
+    }
     if args.explain
         && args.format == Format::Human
-        && let Some(text) = super::readable::explain(&net, &query, &loaded, &decision)
+        && let Some(text) = super::readable::explain(&net, &query, loaded, &decision)
     {
         out!("{text}");
     }
     code
 }
 
-/// `--gantt`: the plan's chart, nature's tokens as the lowering makes them.
-fn gantt(args: &Args, loaded: &super::load::Loaded, session: &mut Session) {
+/// `--gantt`: the plan's chart, nature's tokens as the lowering makes them, and
+/// nature's counter-play when the plan is not controllable.
+fn gantt(
+    args: &Args,
+    loaded: &super::load::Loaded,
+    counter: Option<picture::CounterPlay>,
+    session: &mut Session,
+) {
     if args.gantt.gantt.is_none() {
         return;
     }
@@ -168,7 +195,7 @@ fn gantt(args: &Args, loaded: &super::load::Loaded, session: &mut Session) {
         }
         _ => super::picture::nature_of(&p.plan, domain),
     };
-    args.gantt.write(session, &p.plan, nature, Vec::new(), &args.files);
+    args.gantt.write_with(session, &p.plan, nature, Vec::new(), counter, &args.files);
 }
 
 /// An UPPAAL model: verifytga's answers (see [`uppaal`]).

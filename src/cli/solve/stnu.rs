@@ -9,6 +9,7 @@ use crate::cli::args::{AlgorithmArg, Format, StrategyFormat};
 use crate::cli::outputs::{SolveOutput, StnuEvidence, StnuVerdict};
 use crate::cli::{load::Loaded, session::Session};
 use crate::diagnostic::Diagnostic;
+use crate::picture::CounterPlay;
 use crate::solver::Verdict;
 use crate::stnu::{self, Check, Network};
 use crate::ta::lower::Encoding;
@@ -24,7 +25,13 @@ macro_rules! out {
 
 /// `None` when the zone solver is to solve the inputs; `Some(exit)` when this path
 /// did (or reported why it could not).
-pub(super) fn run(args: &Args, loaded: &Loaded, session: &mut Session) -> Option<Option<ExitCode>> {
+/// On a plan that is not controllable, nature's counter-play goes into `counter`.
+pub(super) fn run(
+    args: &Args,
+    loaded: &Loaded,
+    session: &mut Session,
+    counter: &mut Option<CounterPlay>,
+) -> Option<Option<ExitCode>> {
     let tiga = args.strategy_format == Some(StrategyFormat::Tiga);
     if tiga && args.algorithm == AlgorithmArg::Stnu {
         session.report([not_here(
@@ -47,7 +54,7 @@ pub(super) fn run(args: &Args, loaded: &Loaded, session: &mut Session) -> Option
                 return Some(None);
             }
         };
-        return Some(decide(args, &net, session));
+        return Some(decide(args, &net, session).0);
     }
     if zones {
         return None;
@@ -76,8 +83,18 @@ pub(super) fn run(args: &Args, loaded: &Loaded, session: &mut Session) -> Option
     };
     match stnu::recognise(domain, &p.plan, &opts) {
         Ok(rec) => {
-            session.report(rec.warnings);
-            Some(decide(args, &rec.network, session))
+            session.report(rec.warnings.clone());
+            let (code, check) = decide(args, &rec.network, session);
+            if let Some(Check::NotControllable(cycle)) = &check {
+                *counter = Some(super::counter::of_cycle(
+                    &p.plan,
+                    domain,
+                    &opts.uncontrollable,
+                    &rec,
+                    cycle,
+                ));
+            }
+            Some(code)
         }
         Err(diags) if forced => {
             session.report(diags);
@@ -91,10 +108,11 @@ fn not_here(msg: &str) -> Diagnostic {
     Diagnostic::error("E0704", msg.to_string())
 }
 
-fn decide(args: &Args, net: &Network, session: &mut Session) -> Option<ExitCode> {
+/// The exit code, and the verdict with its evidence when there is one.
+fn decide(args: &Args, net: &Network, session: &mut Session) -> (Option<ExitCode>, Option<Check>) {
     if let Err(m) = net.validate() {
         session.report([Diagnostic::error("E0703", m)]);
-        return None;
+        return (None, None);
     }
     let t0 = Instant::now();
     let result = stnu::check(net);
@@ -169,5 +187,5 @@ fn decide(args: &Args, net: &Network, session: &mut Session) -> Option<ExitCode>
             out!("{}", serde_json::to_string(&v).unwrap_or_default());
         }
     }
-    None
+    (None, Some(result))
 }

@@ -1,0 +1,53 @@
+//! `--gantt` end to end: on a plan that is not controllable, `solve` marks nature's
+//! counter-play on the plan's own windows, on the STNU path and on zones; a
+//! controllable plan's chart has no counter-play. (The geometry is checked on the
+//! layout, in `src/picture/tests.rs`.)
+
+fn tgac(args: &[&str]) -> std::process::Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_tgac"))
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .args(args)
+        .output()
+        .expect("runs tgac")
+}
+
+#[test]
+fn the_counter_play_is_marked_on_a_plan_that_is_not_controllable() {
+    let tmp = std::env::temp_dir().join(format!("tgac-gantt-counter-{}", std::process::id()));
+    std::fs::create_dir_all(&tmp).unwrap();
+    let ddl = "examples/stnu/stnu.ddl";
+    // (plan, algorithm, counter-play shown, words it must show)
+    let cases: [(&str, &str, bool, &[&str]); 3] = [
+        (
+            "not_dc",
+            "stnu",
+            true,
+            &["nature: end of c comes as late as it may", "b END-END [0, 1] c"],
+        ),
+        ("not_dc", "zones", true, &["nature wins; its moves:", "token c + Busy"]),
+        ("dc", "stnu", false, &[]),
+    ];
+    for (plan, algorithm, shown, words) in cases {
+        let svg = tmp.join(format!("{plan}-{algorithm}.svg"));
+        let path = format!("examples/stnu/{plan}.plan");
+        let out = tgac(&[
+            "solve",
+            ddl,
+            &path,
+            "--algorithm",
+            algorithm,
+            "--gantt",
+            svg.to_str().unwrap(),
+        ]);
+        assert!(out.status.success(), "{plan}: {}", String::from_utf8_lossy(&out.stderr));
+        let text = std::fs::read_to_string(&svg).unwrap();
+        let marked = text.contains("nature's counter-play in red");
+        assert_eq!(marked, shown, "{plan} on {algorithm}");
+        for w in words {
+            assert!(text.contains(w), "{plan} on {algorithm}: no `{w}`");
+        }
+        // The plan's own window of c, [1, 3], not the tightened [1, 2].
+        assert!(text.contains("c Busy ends in [1, 3]"), "{plan} on {algorithm}");
+    }
+    std::fs::remove_dir_all(&tmp).unwrap();
+}
