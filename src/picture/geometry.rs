@@ -100,6 +100,32 @@ pub fn arrow_head(from: (f64, f64), tip: (f64, f64), len: f64) -> [(f64, f64); 3
     [tip, (bx + px, by + py), (bx - px, by - py)]
 }
 
+/// Whether the segment from `a` to `b` passes through the interior of `r`
+/// (Liang-Barsky clipping).
+pub fn segment_meets(r: &Rect, a: (f64, f64), b: (f64, f64)) -> bool {
+    let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+    let (mut t0, mut t1) = (0f64, 1f64);
+    let sides = [(-dx, a.0 - r.x), (dx, r.right() - a.0), (-dy, a.1 - r.y), (dy, r.bottom() - a.1)];
+    for (p, q) in sides {
+        if p.abs() < 1e-12 {
+            if q <= 0.0 {
+                return false;
+            }
+            continue;
+        }
+        let t = q / p;
+        if p < 0.0 {
+            t0 = t0.max(t);
+        } else {
+            t1 = t1.min(t);
+        }
+        if t0 >= t1 {
+            return false;
+        }
+    }
+    true
+}
+
 /// `text` cut to at most `width` pixels at `size`, ending in `…` when cut; `None`
 /// when not even one character and the ellipsis fit.
 pub fn fit(text: &str, size: f64, width: f64) -> Option<String> {
@@ -152,6 +178,22 @@ mod tests {
         assert_eq!(exit_point(&r, (20.0, 0.0)), (20.0, 10.0));
         let [tip, a, b] = arrow_head((0.0, 0.0), (10.0, 0.0), 4.0);
         assert_eq!((tip, a, b), ((10.0, 0.0), (6.0, 2.0), (6.0, -2.0)));
+    }
+
+    #[test]
+    fn segments_meet_rectangles_they_cross() {
+        let r = Rect::new(0.0, 0.0, 10.0, 10.0);
+        let cases = [
+            ((-5.0, 5.0), (15.0, 5.0), true),
+            ((-5.0, -5.0), (15.0, 15.0), true),
+            ((-5.0, 12.0), (15.0, 12.0), false),
+            ((11.0, -5.0), (11.0, 15.0), false),
+            ((-5.0, 0.0), (15.0, 0.0), false),
+            ((2.0, 2.0), (3.0, 3.0), true),
+        ];
+        for (a, b, want) in cases {
+            assert_eq!(segment_meets(&r, a, b), want, "{a:?} {b:?}");
+        }
     }
 
     #[test]

@@ -382,27 +382,27 @@ impl Chart<'_> {
         self.relation_labels(l);
     }
 
-    /// The counter-play's relations named by their arrows, where there is room.
+    /// The counter-play's relations named beside their arrows, where a place meets
+    /// no text, window or arrow (else dropped: the counter-play's words name them).
     fn relation_labels(&self, l: &mut Layout) {
-        let marked: Vec<(usize, (f64, f64))> = l
-            .arrows
-            .iter()
-            .filter(|a| a.marked)
-            .map(|a| (a.relation, ((a.from.0 + a.to.0) / 2.0, (a.from.1 + a.to.1) / 2.0)))
-            .collect();
-        for (ri, (mx, my)) in marked {
-            let rel = &self.plan.relations[ri];
-            let text = relation_text(self.plan, rel);
-            let w = text_width(&text, TOKEN_FONT);
-            let h = TOKEN_FONT * geometry::LINE;
-            let tries =
-                [(mx + 4.0, my - h), (mx + 4.0, my), (mx - w - 4.0, my - h), (mx - w - 4.0, my)];
-            let boxes: Vec<Rect> = l.windows.iter().map(|w| w.rect).collect();
-            let fits =
-                |r: &Rect| l.room_for(r) && !boxes.iter().any(|b| b.overlaps(r)) && r.x >= self.x0;
-            if let Some(r) =
-                tries.iter().map(|&(x, y)| text_box(&text, TOKEN_FONT, x, y)).find(fits)
-            {
+        let marked: Vec<Arrow> = l.arrows.iter().filter(|a| a.marked).cloned().collect();
+        let boxes: Vec<Rect> = l.windows.iter().map(|w| w.rect).collect();
+        for Arrow { relation: ri, from: a, to: b, .. } in marked {
+            let text = relation_text(self.plan, &self.plan.relations[ri]);
+            let (w, h) = (text_width(&text, TOKEN_FONT), TOKEN_FONT * geometry::LINE);
+            let at = |f: f64| (a.0 + (b.0 - a.0) * f, a.1 + (b.1 - a.1) * f);
+            let tries = [0.5, 0.3, 0.7].into_iter().map(at).flat_map(|(mx, my)| {
+                [(mx + 5.0, my - h), (mx + 5.0, my), (mx - w - 5.0, my - h), (mx - w - 5.0, my)]
+            });
+            let fits = |r: &Rect| {
+                l.room_for(r)
+                    && r.x >= self.x0
+                    && r.right() <= self.x0 + self.w
+                    && !boxes.iter().any(|b| b.overlaps(r))
+                    && !l.arrows.iter().any(|a| geometry::segment_meets(r, a.from, a.to))
+            };
+            let placed = tries.map(|(x, y)| text_box(&text, TOKEN_FONT, x, y)).find(fits);
+            if let Some(r) = placed {
                 l.label(text, r, TOKEN_FONT, Role::Relation, true);
             }
         }

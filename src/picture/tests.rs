@@ -234,6 +234,7 @@ fn a_counter_play_is_marked_on_the_plans_own_windows() {
     assert!((l.pushes[0][0].0 - c.rect.right()).abs() < 1e-6, "nature pushes c to its latest end");
     assert!(l.arrows.iter().all(|a| a.marked) && l.arrows.len() == 1);
     assert!(l.labels.iter().any(|t| t.role == Role::CounterPlay));
+    assert!(l.labels.iter().any(|t| t.role == Role::Relation && t.text == "b END-END [0, 1] c"));
 }
 
 #[test]
@@ -262,4 +263,16 @@ fn windows_that_touch_share_a_lane_and_overlapping_ones_do_not() {
     // w0 [0, 20] and w1 [20, 30] touch; the eight windows of the first row overlap.
     assert_eq!(lane(8), lane(9));
     assert_eq!(l.rows[0].lanes, 8);
+}
+
+#[test]
+fn no_arrow_crosses_a_relations_name() {
+    for (name, plan, opts) in cases() {
+        let l = layout(&plan, &opts);
+        for t in l.labels.iter().filter(|t| t.role == Role::Relation) {
+            for a in &l.arrows {
+                assert!(!geometry::segment_meets(&t.rect, a.from, a.to), "{name}: `{}`", t.text);
+            }
+        }
+    }
 }
