@@ -51,3 +51,18 @@ fn the_counter_play_is_marked_on_a_plan_that_is_not_controllable() {
     }
     std::fs::remove_dir_all(&tmp).unwrap();
 }
+
+/// docs/pictures/not_dc.svg is the chart `solve` draws now (regenerate it with
+/// `tgac solve examples/stnu/stnu.ddl examples/stnu/not_dc.plan --gantt
+/// docs/pictures/not_dc.svg` when the pictures change).
+#[test]
+fn the_documented_chart_is_the_one_drawn() {
+    let svg = std::env::temp_dir().join(format!("tgac-gantt-doc-{}.svg", std::process::id()));
+    let ddl = "examples/stnu/stnu.ddl";
+    let out = tgac(&["solve", ddl, "examples/stnu/not_dc.plan", "--gantt", svg.to_str().unwrap()]);
+    assert!(out.status.success());
+    let drawn = std::fs::read_to_string(&svg).unwrap();
+    let documented = std::fs::read_to_string("docs/pictures/not_dc.svg").unwrap();
+    assert!(drawn == documented, "docs/pictures/not_dc.svg is stale: regenerate it");
+    std::fs::remove_file(&svg).unwrap();
+}
