@@ -81,12 +81,24 @@ pub fn tick_text(t: f64) -> String {
 /// The point where the segment from the centre of `r` towards `p` (outside `r`)
 /// leaves `r`; `p` itself when it is inside.
 pub fn exit_point(r: &Rect, p: (f64, f64)) -> (f64, f64) {
-    let (cx, cy) = r.center();
-    let (dx, dy) = (p.0 - cx, p.1 - cy);
-    let sx = if dx.abs() > 1e-9 { (r.w / 2.0) / dx.abs() } else { f64::INFINITY };
-    let sy = if dy.abs() > 1e-9 { (r.h / 2.0) / dy.abs() } else { f64::INFINITY };
-    let s = sx.min(sy);
-    if s >= 1.0 { p } else { (cx + dx * s, cy + dy * s) }
+    leave(r, r.center(), p)
+}
+
+/// The point where the segment from `a` (inside `r`) towards `p` leaves `r`; `p`
+/// itself when it is inside.
+pub fn leave(r: &Rect, a: (f64, f64), p: (f64, f64)) -> (f64, f64) {
+    let (dx, dy) = (p.0 - a.0, p.1 - a.1);
+    let along = |d: f64, lo: f64, hi: f64, from: f64| {
+        if d > 1e-9 {
+            (hi - from) / d
+        } else if d < -1e-9 {
+            (lo - from) / d
+        } else {
+            f64::INFINITY
+        }
+    };
+    let s = along(dx, r.x, r.right(), a.0).min(along(dy, r.y, r.bottom(), a.1)).max(0.0);
+    if s >= 1.0 { p } else { (a.0 + dx * s, a.1 + dy * s) }
 }
 
 /// The head of an arrow whose tip is `tip`, coming from `from`: the tip and the two

@@ -366,15 +366,25 @@ impl Chart<'_> {
     fn arrows(&self, l: &mut Layout) {
         let marked =
             |r: usize| self.opts.counter.as_ref().is_some_and(|c| c.relations.contains(&r));
-        let rect_of = |g: usize| l.windows.iter().find(|w| w.token == g).map(|w| w.rect);
+        let rects = window_of(l);
+        let rect_of = |g: usize| rects.get(g).copied().flatten().map(|i| l.windows[i].rect);
         let mut arrows = Vec::new();
+        // Pairs of tokens already joined: another arrow between them is set apart.
+        let mut joined: Vec<(usize, usize)> = Vec::new();
         for (ri, rel) in self.plan.relations.iter().enumerate() {
             let Some(to) = rel.target else { continue };
             if to == rel.reference || !(self.opts.relations || marked(ri)) {
                 continue;
             }
             let (Some(a), Some(b)) = (rect_of(rel.reference), rect_of(to)) else { continue };
-            arrows.push(arrow(ri, &a, &b, marked(ri)));
+            let pair = (rel.reference.min(to), rel.reference.max(to));
+            let apart = match joined.iter().filter(|p| **p == pair).count() {
+                0 => 0.0,
+                k if k % 2 == 1 => 4.0,
+                _ => -4.0,
+            };
+            joined.push(pair);
+            arrows.push(arrow(ri, &a, &b, marked(ri), apart));
         }
         // The counter-play's on top.
         arrows.sort_by_key(|a| a.marked);
@@ -410,9 +420,12 @@ impl Chart<'_> {
 
     fn runs(&self, l: &mut Layout) {
         l.tick_alpha = (1.0 / (self.opts.runs.len().max(1) as f64).sqrt()).max(0.15);
+        let index = window_of(l);
         for run in &self.opts.runs {
             for &(g, t) in run {
-                let Some(w) = l.windows.iter().find(|w| w.token == g) else { continue };
+                let Some(w) = index.get(g).copied().flatten().map(|i| &l.windows[i]) else {
+                    continue;
+                };
                 let (y0, y1) = (w.rect.y - 2.0, w.rect.bottom() + 2.0);
                 l.ticks.push(Tick { x: self.x(t), y0, y1 });
             }
@@ -459,7 +472,7 @@ fn window_text((lb, ub): (f64, Option<f64>)) -> String {
 }
 
 fn relation_text(plan: &Plan, rel: &crate::ir::Relation) -> String {
-    let id = |g: usize| plan.tokens().nth(g).map_or(String::new(), |(_, t)| t.id.clone());
+    let id = |g: usize| crate::ir::stn::token_name(plan, g);
     let bounds: Vec<String> = rel.bounds.iter().map(|b| b.to_string()).collect();
     let target = rel.target.map(id).unwrap_or_default();
     format!("{} {} {} {target}", id(rel.reference), rel.name, bounds.join(" ")).replace("  ", " ")
@@ -473,11 +486,27 @@ fn push_marker(rect: &Rect, late: bool) -> [(f64, f64); 3] {
     [(tip, cy), (back, cy - 5.0), (back, cy + 5.0)]
 }
 
-/// An arrow from the edge of `a` to the edge of `b`, with its head at `b`.
-fn arrow(relation: usize, a: &Rect, b: &Rect, marked: bool) -> Arrow {
+/// The index in `l.windows` of each token's window.
+fn window_of(l: &Layout) -> Vec<Option<usize>> {
+    let n = l.windows.iter().map(|w| w.token + 1).max().unwrap_or(0);
+    let mut out = vec![None; n];
+    for (i, w) in l.windows.iter().enumerate() {
+        out[w.token] = Some(i);
+    }
+    out
+}
+
+/// An arrow from the edge of `a` to the edge of `b`, with its head at `b`, moved
+/// `apart` pixels across itself (so that arrows between one pair of windows do not
+/// lie on each other; windows are taller than twice that).
+fn arrow(relation: usize, a: &Rect, b: &Rect, marked: bool, apart: f64) -> Arrow {
     let (ca, cb) = (a.center(), b.center());
-    let from = geometry::exit_point(a, cb);
-    let mut to = geometry::exit_point(b, ca);
+    let (dx, dy) = (cb.0 - ca.0, cb.1 - ca.1);
+    let d = dx.hypot(dy).max(1e-9);
+    let (ox, oy) = (-dy / d * apart, dx / d * apart);
+    let (ca, cb) = ((ca.0 + ox, ca.1 + oy), (cb.0 + ox, cb.1 + oy));
+    let from = geometry::leave(a, ca, cb);
+    let mut to = geometry::leave(b, cb, ca);
     if (to.0 - from.0).hypot(to.1 - from.1) < 8.0 {
         // Boxes that meet: the arrow from the one's centre to the other's edge.
         to = geometry::exit_point(b, (cb.0, cb.1 - 100.0));
