@@ -57,8 +57,11 @@ pub fn svg(l: &Layout) -> String {
     for t in &l.labels {
         text(&mut s, t);
     }
+    // The tightened band's swatch in the colours of a window that has one.
+    let tightened =
+        l.windows.iter().find(|w| w.tightened.is_some()).map_or(Kind::Controller, |w| w.kind);
     for item in &l.legend {
-        swatch(&mut s, item.swatch, &item.rect);
+        swatch(&mut s, item.swatch, &item.rect, tightened);
     }
     s.push_str("</svg>\n");
     s
@@ -98,7 +101,7 @@ fn outline(s: &mut String, r: &Rect, open: bool, stroke: &str, width: f64) {
     );
 }
 
-fn swatch(s: &mut String, sw: Swatch, r: &Rect) {
+fn swatch(s: &mut String, sw: Swatch, r: &Rect, tightened: Kind) {
     let mid = r.center().1;
     match sw {
         Swatch::Controller | Swatch::Nature | Swatch::Observed => {
@@ -111,15 +114,10 @@ fn swatch(s: &mut String, sw: Swatch, r: &Rect) {
             rect(s, r, light, dark, 1.5, "");
         }
         Swatch::Tightened => {
-            rect(s, r, BLUE.0, BLUE.1, 1.5, "");
-            rect(
-                s,
-                &Rect::new(r.x + 3.0, r.y + r.h * 0.3, r.w - 6.0, r.h * 0.4),
-                BLUE.1,
-                "none",
-                0.0,
-                "",
-            );
+            let (light, dark) = colours(tightened);
+            rect(s, r, light, dark, 1.5, "");
+            let band = Rect::new(r.x + 3.0, r.y + r.h * 0.3, r.w - 6.0, r.h * 0.4);
+            rect(s, &band, dark, "none", 0.0, "");
         }
         Swatch::Open => outline(s, r, true, "#555555", 1.5),
         Swatch::Start => line(s, (r.x, mid), (r.right(), mid), "#9db4d4", 2.0, ""),
