@@ -449,11 +449,13 @@ fn stnu_dispatcher_as_controller() {
     assert!(String::from_utf8_lossy(&out.stderr).contains("E1008"));
 }
 
-/// `simulate --strategy FILE` runs the controller `solve --strategy FILE` wrote (TIGA
-/// text and JSON) and gives the same runs as simulating after a solve, seed for seed;
-/// a file for other inputs (E1013), a counter-play (E1015), a strategy edited so
-/// that it no longer wins (E1014), a malformed file (E1012) and the dispatcher
-/// (E1016) are refused; the check of the file's strategy stops at `--timeout`.
+/// `simulate --strategy FILE` runs the controller `solve --strategy FILE` wrote (the
+/// zone strategy as TIGA text and JSON, the STNU dispatcher as text and JSON) and
+/// gives the same runs as simulating after a solve, seed for seed; a file for
+/// another plan (E1020 by its fingerprint; E1013 without one, with W1020), a
+/// counter-play (E1015), a strategy edited so that it no longer wins (E1014), a
+/// malformed file (E1012) and `--controller stnu` with a zone strategy (E1016) are
+/// refused; the check of the file's strategy stops at `--timeout`.
 #[test]
 fn simulate_from_a_strategy_file() {
     let dir = std::env::temp_dir().join(format!("tgac-simfile-{}", std::process::id()));
@@ -468,15 +470,36 @@ fn simulate_from_a_strategy_file() {
         ("examples/stnu/stnu.ddl", "examples/stnu/dc.plan"),
         ("examples/rover/rover.ddl", "examples/rover/rover_1p1w.plan"),
     ];
+    // STNU plans take the STNU path by default (the dispatcher's file, simulated as
+    // `--controller stnu`); `--algorithm zones` writes the zone strategy.
+    let forms = [
+        ("s.txt", "zones", "zones"),
+        ("s.json", "zones", "zones"),
+        ("d.txt", "auto", "stnu"),
+        ("d.json", "auto", "stnu"),
+    ];
     for (ddl, plan) in cases {
-        for file in [f("s.txt"), f("s.json")] {
-            // STNU plans take the STNU path by default: `zones` writes the zone strategy.
+        for (name, algorithm, controller) in forms {
+            let file = f(name);
             let (code, _, err) =
-                run(&["solve", ddl, plan, "--algorithm", "zones", "--strategy", &file]);
+                run(&["solve", ddl, plan, "--algorithm", algorithm, "--strategy", &file]);
             assert_eq!(code, Some(0), "{err}");
+            let head = std::fs::read_to_string(&file).unwrap();
+            assert!(head.contains("fnv1a64:"), "{name}: no fingerprint");
             for seed in ["0", "7"] {
-                let sim =
-                    ["simulate", ddl, plan, "--runs", "4", "--seed", seed, "--format", "json"];
+                let sim = [
+                    "simulate",
+                    ddl,
+                    plan,
+                    "--runs",
+                    "4",
+                    "--seed",
+                    seed,
+                    "--format",
+                    "json",
+                    "--controller",
+                    controller,
+                ];
                 let (code, solved, err) = run(&sim);
                 assert_eq!(code, Some(0), "{err}");
                 let mut with = sim.to_vec();
@@ -502,10 +525,31 @@ fn simulate_from_a_strategy_file() {
     };
     let (s, n) = (f("s.txt"), f("n.txt"));
     run(&["solve", ddl, dc, "--algorithm", "zones", "--strategy", &s]);
-    refused(&["simulate", ddl, "examples/stnu/early.plan", "--strategy", &s], "E1013");
+    let early = "examples/stnu/early.plan";
+    for file in [f("s.txt"), f("s.json"), f("d.txt"), f("d.json")] {
+        refused(&["simulate", ddl, early, "--strategy", &file], "E1020");
+    }
+    // Without its fingerprint the file is read (W1020) and found not to fit (E1013).
+    let text = std::fs::read_to_string(&s).unwrap();
+    let bare: String = text.lines().skip(1).map(|l| l.to_string() + "\n").collect();
+    std::fs::write(f("bare.txt"), &bare).unwrap();
+    refused(&["simulate", ddl, early, "--strategy", &f("bare.txt")], "E1013");
+    let (_, _, err) = run(&["simulate", ddl, early, "--strategy", &f("bare.txt")]);
+    assert!(err.contains("W1020"), "{err}");
+    run(&["solve", ddl, dc, "--strategy", &f("d.txt")]);
+    let dtext = std::fs::read_to_string(f("d.txt")).unwrap();
+    let dbare: String = dtext.lines().skip(1).map(|l| l.to_string() + "\n").collect();
+    std::fs::write(f("dbare.txt"), &dbare).unwrap();
+    refused(&["simulate", ddl, early, "--strategy", &f("dbare.txt")], "E1013");
+    std::fs::write(f("dbad.txt"), dtext.replace("not after", "nicht nach")).unwrap();
+    refused(&["simulate", ddl, dc, "--strategy", &f("dbad.txt")], "E1012");
     let not_dc = "examples/stnu/not_dc.plan";
     run(&["solve", ddl, not_dc, "--algorithm", "zones", "--strategy", &n]);
     refused(&["simulate", ddl, not_dc, "--strategy", &n], "E1015");
+    for cycle in [f("c.txt"), f("c.json")] {
+        run(&["solve", ddl, not_dc, "--strategy", &cycle]);
+        refused(&["simulate", ddl, not_dc, "--strategy", &cycle], "E1015");
+    }
     // Without its moves the controller waits for ever: it no longer wins.
     let text = std::fs::read_to_string(&s).unwrap();
     let idle: String = text

@@ -60,3 +60,15 @@ pub enum Syntax {
     /// tgac's PLAN unit (`PLAN name (DOMAIN d) { ... }`).
     Tgac,
 }
+
+/// `tgac execute --clock`: whose clock times the run.
+#[derive(
+    Copy, Clone, Debug, PartialEq, Eq, clap::ValueEnum, serde::Serialize, schemars::JsonSchema,
+)]
+#[serde(rename_all = "lowercase")]
+pub enum ClockArg {
+    /// tgac's clock: observations are timed when they arrive
+    Wall,
+    /// The system's: `{"now": T}` ticks, and every observation's `at`
+    External,
+}

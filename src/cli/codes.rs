@@ -106,6 +106,7 @@ pub fn registry() -> impl Iterator<Item = &'static CodeInfo> {
         crate::solver::CODES,
         crate::exec::CODES,
         crate::exec::strategy_file::CODES,
+        crate::exec::live::CODES,
         crate::picture::CODES,
         crate::stnu::CODES,
         crate::uppaal::CODES,

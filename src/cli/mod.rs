@@ -12,8 +12,10 @@ pub mod build;
 mod check;
 pub mod codes;
 mod completions;
+mod controller;
 mod convert;
 mod dump;
+pub mod execute;
 mod explain;
 mod export;
 mod fmt;
@@ -69,6 +71,8 @@ pub enum Command {
     Solve(solve::Args),
     /// Run the controller of a plan against nature and report completion times.
     Simulate(simulate::Args),
+    /// Run the controller of a plan live against a system (line-delimited JSON).
+    Execute(execute::Args),
     /// Write a plan's STNU in the CSTNU Tool's GraphML (`--to stnu`).
     Export(export::Args),
     /// Plan a problem over its domain: write a flexible plan.
@@ -119,6 +123,12 @@ pub fn main() -> ExitCode {
         }
         Command::Solve(args) => {
             if let Some(code) = solve::run(args, &mut session) {
+                session.flush();
+                return code;
+            }
+        }
+        Command::Execute(args) => {
+            if let Some(code) = execute::run(args, &mut session) {
                 session.flush();
                 return code;
             }

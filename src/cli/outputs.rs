@@ -26,6 +26,34 @@ pub struct SimulateOutput {
     pub summary: Summary,
 }
 
+/// The record of a `tgac execute` run (`--trace FILE`): its `runs` hold the one
+/// run, as `simulate --format json` writes runs.
+#[derive(Serialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ExecuteRecord {
+    pub plan: String,
+    /// The plan and domain's fingerprint (`fnv1a64:...`).
+    pub fingerprint: String,
+    /// `zones` or `stnu`.
+    pub controller: String,
+    pub clock: super::args::ClockArg,
+    /// Ticks per plan time unit.
+    pub resolution: i64,
+    /// `executed`, `violation` (E1022, E1023), `aborted` (E1024) or `error`.
+    pub outcome: String,
+    /// Why the run ended before the plan was executed.
+    pub diagnostic: Option<ExecuteDiagnostic>,
+    pub runs: Vec<RunOutput>,
+}
+
+/// The diagnostic that ended a run.
+#[derive(Serialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct ExecuteDiagnostic {
+    pub code: String,
+    pub message: String,
+}
+
 /// One simulated run.
 #[derive(Serialize, JsonSchema)]
 #[serde(deny_unknown_fields)]

@@ -20,6 +20,8 @@ pub enum Described {
     Simulate,
     /// `bench --format json` (and `bench.json`).
     Bench,
+    /// `execute --trace FILE` (the run's record).
+    Execute,
 }
 
 /// The schema of `command`'s output, as JSON text.
@@ -29,6 +31,7 @@ pub fn schema_of(command: Described) -> String {
         Described::Plan => schemars::schema_for!(super::outputs::PlanOutput),
         Described::Simulate => schemars::schema_for!(super::outputs::SimulateOutput),
         Described::Bench => schemars::schema_for!(crate::bench::report::Report),
+        Described::Execute => schemars::schema_for!(super::outputs::ExecuteRecord),
     };
     serde_json::to_string_pretty(&schema).unwrap_or_default()
 }

@@ -16,7 +16,6 @@ use super::session::Session;
 use crate::diagnostic::Diagnostic;
 use crate::exec::simulate::{self, NatureMode, Report, SimOptions};
 use crate::exec::{PlanModel, Who};
-use crate::solver::check::Stopped;
 use crate::solver::optimal::TimeOutcome;
 use crate::solver::{self, Decision, Options, Verdict};
 use std::path::PathBuf;
@@ -105,28 +104,16 @@ pub fn run(args: Args, session: &mut Session) -> Option<ExitCode> {
     }
     let (net, p) = super::lowering::lower_loaded(session, &loaded, &args.lowering.options())?;
     let domain = p.domain.and_then(|i| loaded.domains[i].as_ref());
+    if let Some(path) = &args.strategy {
+        return run_stored(&args, path, &net, &p.plan, domain, session);
+    }
     if args.controller == ControllerArg::Stnu {
-        if args.strategy.is_some() {
-            session.report([Diagnostic::error(
-                "E1016",
-                "`--strategy FILE` runs a zone strategy; the STNU dispatcher has none",
-            )
-            .help("use `--controller zones` with `--strategy FILE`")]);
-            return None;
-        }
         return run_dispatcher(&args, &p.plan, domain, session);
     }
     let Some(query) = net.queries.first().cloned() else {
         session.report([Diagnostic::error("E0605", "the network has no query")]);
         return None;
     };
-    if let Some(path) = &args.strategy {
-        let strategy = match stored(&args, path, &net, &query, session) {
-            Ok(s) => s,
-            Err(code) => return code,
-        };
-        return run_zones(&args, &net, &query, strategy, &p.plan, domain, None, session);
-    }
     let mut optimal = None;
     let mut opts: Options = args.limits.options(AlgorithmArg::Auto.algorithm());
     let decision = match args.objective {
@@ -182,33 +169,59 @@ pub fn run(args: Args, session: &mut Session) -> Option<ExitCode> {
     run_zones(&args, net, query, strategy, &p.plan, domain, bound, session)
 }
 
-/// The strategy of `--strategy FILE`, read against the plan's network and checked in
-/// closed loop within `--timeout` and `--max-memory`; `Err(the exit status)` when it
-/// cannot run (reported): 3 when a limit stopped the check.
-fn stored(
+/// `--strategy FILE`: the controller stored in FILE (a zone strategy or the STNU
+/// dispatcher, checked to belong to the plan: [`super::controller::from_file`]).
+fn run_stored(
     args: &Args,
     path: &std::path::Path,
     net: &crate::ta::Network,
-    query: &crate::ta::Query,
+    plan: &crate::ir::Plan,
+    domain: Option<&crate::ir::Domain>,
     session: &mut Session,
-) -> Result<crate::solver::strategy::Strategy, Option<ExitCode>> {
+) -> Option<ExitCode> {
     if args.objective == super::args::ObjectiveArg::Time {
         session.report([Diagnostic::error(
             "E1016",
-            "`--strategy FILE` runs the file's strategy of the plan's game; `--objective time` solves another game",
+            "`--strategy FILE` runs the file's controller of the plan's game; `--objective time` solves another game",
         )
-        .help("run the stored time-optimal controller by solving again: `tgac simulate --objective time`")]);
-        return Err(None);
+        .help("run the time-optimal controller by solving again: `tgac simulate --objective time`")]);
+        return None;
     }
-    let file = super::io::read_source(session, path).ok_or(None)?;
-    let text = session.sources.get(file).text.clone();
-    let opts: Options = args.limits.options(AlgorithmArg::Auto.algorithm());
-    let budget = solver::check::Budget::left(&opts, std::time::Duration::ZERO);
-    crate::exec::strategy_file::read_checked(file, &text, net, query, budget).map_err(|stop| {
-        let code = matches!(stop, Stopped::Limit(_)).then(|| ExitCode::from(3));
-        session.report([stop.into_diagnostic()]);
-        code
-    })
+    let Some(query) = net.queries.first().cloned() else {
+        session.report([Diagnostic::error("E0605", "the network has no query")]);
+        return None;
+    };
+    let lowering = args.lowering.options();
+    let inputs = super::controller::Inputs {
+        net,
+        query: &query,
+        plan,
+        domain,
+        lowering: &lowering,
+        resolution: args.resolution,
+        limits: &args.limits,
+    };
+    let mut ready = match super::controller::from_file(&inputs, path, session) {
+        Ok(r) => r,
+        Err(code) => return code,
+    };
+    if args.controller == ControllerArg::Stnu && ready.kind != "stnu" {
+        session.report([Diagnostic::error(
+            "E1016",
+            "`--controller stnu` runs the STNU dispatcher, and the file holds a zone strategy",
+        )
+        .help("drop `--controller stnu`: the file's content says which controller runs")]);
+        return None;
+    }
+    let sim = SimOptions { runs: args.runs, seed: args.seed, nature: args.nature.mode() };
+    match simulate::simulate(&mut *ready.controller, &ready.model, &sim) {
+        Ok(report) => {
+            print_report(args, &ready.model, &report, None);
+            draw(args, plan, &ready.model, &report, session);
+            None
+        }
+        Err(d) => internal(session, d),
+    }
 }
 
 /// Runs the zone strategy `strategy` of `query` on `net` against nature.

@@ -51,29 +51,64 @@ pub fn stnu_controller(
             .help("`tgac solve --algorithm stnu` shows the negative cycle on the plan's tokens"));
         }
     };
-    let scaled = scale(&dispatchable, ticks_per_unit);
-    let stn = Stn::from_plan(plan, None, None);
-    let n = plan.tokens().count();
-    let point_of_token: Vec<Point> = (0..n).map(|g| stn.end(g)).collect();
-    let mut token_of_point = vec![None; scaled.points];
-    for (g, &p) in point_of_token.iter().enumerate() {
-        if let Some(slot) = token_of_point.get_mut(p) {
-            *slot = Some(g);
+    match StnuController::new(plan, &dispatchable, &rec.network.points, ticks_per_unit) {
+        Ok((ctl, controllable)) => Stnu::Controller(ctl, controllable),
+        Err(d) => Stnu::NotStnu(vec![d]),
+    }
+}
+
+impl StnuController {
+    /// The dispatcher of `dispatchable` (weights in time units), whose points are
+    /// named `names` as the plan's temporal network names them (`Z`, `end of TOKEN`,
+    /// ...), and whether each token's end is the controller's (nature's are the ends
+    /// of the contingent links). E1013 when the points are not the plan's.
+    pub fn new(
+        plan: &Plan,
+        dispatchable: &Dispatchable,
+        names: &[String],
+        ticks_per_unit: i64,
+    ) -> Result<(StnuController, Vec<bool>), Diagnostic> {
+        let stn = Stn::from_plan(plan, None, None);
+        let fits = names.len() == stn.points.len()
+            && names.len() == dispatchable.points
+            && names.iter().zip(&stn.points).skip(1).all(|(a, b)| a == b);
+        if !fits {
+            return Err(Diagnostic::error(
+                "E1013",
+                format!(
+                    "the dispatcher's {} points are not the {} time points of plan `{}`",
+                    names.len(),
+                    stn.points.len(),
+                    plan.name
+                ),
+            )
+            .help("the controller was written for another plan: solve this one again"));
         }
+        let scaled = scale(dispatchable, ticks_per_unit);
+        let n = plan.tokens().count();
+        let point_of_token: Vec<Point> = (0..n).map(|g| stn.end(g)).collect();
+        let mut token_of_point = vec![None; scaled.points];
+        for (g, &p) in point_of_token.iter().enumerate() {
+            if let Some(slot) = token_of_point.get_mut(p) {
+                *slot = Some(g);
+            }
+        }
+        let mut controllable = vec![true; n];
+        for l in &scaled.links {
+            if let Some(Some(g)) = token_of_point.get(l.1) {
+                controllable[*g] = false;
+            }
+        }
+        let start = Dispatcher::new(&scaled);
+        let ctl = StnuController {
+            d: start.clone(),
+            start,
+            token_of_point,
+            point_of_token,
+            pending: Vec::new(),
+        };
+        Ok((ctl, controllable))
     }
-    let mut controllable = vec![true; n];
-    for &g in &rec.link_token {
-        controllable[g] = false;
-    }
-    let start = Dispatcher::new(&scaled);
-    let ctl = StnuController {
-        d: start.clone(),
-        start,
-        token_of_point,
-        point_of_token,
-        pending: Vec::new(),
-    };
-    Stnu::Controller(ctl, controllable)
 }
 
 /// The network with every weight in ticks.

@@ -14,6 +14,9 @@
 
 mod controller;
 pub mod dispatch;
+pub mod dispatcher_file;
+pub mod fingerprint;
+pub mod live;
 pub mod simulate;
 pub mod strategy_file;
 pub mod zone;
@@ -105,6 +108,19 @@ impl PlanModel {
             }
         }
         PlanModel { tokens, firsts, stn, horizon: plan.horizon, ticks_per_unit }
+    }
+
+    /// Nature's window for `token` started at `start`, in ticks: her value's
+    /// duration from its start, within the observation's end bounds on observed
+    /// timelines (an unbounded duration ends by the horizon).
+    pub fn nature_window(&self, token: TokenId, start: Tick) -> (Tick, Tick) {
+        let s = self.ticks_per_unit;
+        let t = &self.tokens[token];
+        let (b, e) = (t.contingent, t.observed_end);
+        let lo = (start + b.lb * s).max(e.lb * s);
+        let hi = b.ub.map_or(self.horizon * s, |u| start + u * s);
+        let hi = e.ub.map_or(hi, |u| hi.min(u * s));
+        (lo, hi.max(lo))
     }
 
     /// A time in plan units.

@@ -132,15 +132,8 @@ impl World<'_> {
         self.running[token] = Some((now, end));
     }
 
-    /// Nature's window for a token started at `start`, in ticks.
     fn bounds(&self, token: TokenId, start: Tick) -> (Tick, Tick) {
-        let s = self.model.ticks_per_unit;
-        let t = &self.model.tokens[token];
-        let (b, e) = (t.contingent, t.observed_end);
-        let lo = (start + b.lb * s).max(e.lb * s);
-        let hi = b.ub.map_or(self.model.horizon * s, |u| start + u * s);
-        let hi = e.ub.map_or(hi, |u| hi.min(u * s));
-        (lo, hi.max(lo))
+        self.model.nature_window(token, start)
     }
 
     /// The next end of nature's, given the controller's next planned time.
@@ -214,7 +207,8 @@ fn run<C: Controller>(
     ))
 }
 
-fn finish<C: Controller>(ex: &Executive<C>, model: &PlanModel) -> Run {
+/// The run `ex` made: its completion time and its trace.
+pub fn finish<C: Controller>(ex: &Executive<C>, model: &PlanModel) -> Run {
     let completion = (0..model.tokens.len())
         .filter(|&t| !model.tokens[t].last && !model.tokens[t].external)
         .filter_map(|t| ex.end_of(t))

@@ -485,9 +485,28 @@ no controller to run.",
     CodeInfo {
         code: "E1016",
         title: "--strategy does not combine with this controller",
-        explanation: "`tgac simulate --strategy FILE` runs the zone strategy of the file on the \
-plan's game (`--controller zones`, `--objective control`). The STNU dispatcher has no strategy file, \
-and the time-optimal game's network has a clock of its own and a bound that the file does not \
-record: solve with `--objective time` again instead.",
+        explanation: "`tgac simulate --strategy FILE` runs the controller of the file on the \
+plan's game (`--objective control`): the time-optimal game's network has a clock of its own and a \
+bound that the file does not record, so solve with `--objective time` again instead. The file's \
+content says which controller runs: `--controller stnu` with a file that holds a zone strategy is \
+refused too.",
+    },
+    CodeInfo {
+        code: "E1020",
+        title: "the controller file belongs to another plan or domain",
+        explanation: "Every controller file `tgac solve --strategy FILE` writes carries a \
+fingerprint of the plan and domain it was solved for: a 64-bit FNV-1a hash of their IR (as JSON, \
+keys sorted, source positions left out), on a first line `// tgac fingerprint fnv1a64:... plan P \
+domain D` in the text forms and in a `fingerprint` member in JSON. The plan and domain given to \
+`simulate` or `execute` have another fingerprint: a token, bound, relation, value or \
+synchronization differs (comments and layout do not count). Solve this plan again.",
+    },
+    CodeInfo {
+        code: "W1020",
+        title: "the controller file has no fingerprint",
+        explanation: "The file has no `// tgac fingerprint` first line or `fingerprint` member (it \
+was written by verifytga, by hand, or by an older tgac), so it cannot be checked to belong to the \
+plan given. A zone strategy is still read against the plan's network and checked in closed loop \
+(E1013, E1014); a dispatcher is still matched to the plan's time points (E1013).",
     },
 ];

@@ -76,4 +76,23 @@ impl Args {
             }
         }
     }
+
+    /// The strategy file's bytes: `json`, or `text` (the text form), with the
+    /// fingerprint of the plan and domain when there is one (first line of the text,
+    /// `fingerprint` member of the JSON).
+    pub fn strategy_bytes(
+        &self,
+        json: &serde_json::Value,
+        text: &str,
+        stamp: Option<&crate::exec::fingerprint::Fingerprint>,
+    ) -> String {
+        let pretty =
+            |v: &serde_json::Value| serde_json::to_string_pretty(v).unwrap_or_default() + "\n";
+        match (self.strategy_json(), stamp) {
+            (true, Some(f)) => pretty(&f.stamp_json(json.clone())),
+            (true, None) => pretty(json),
+            (false, Some(f)) => f.line() + text,
+            (false, None) => text.to_string(),
+        }
+    }
 }

@@ -16,6 +16,7 @@ use crate::cli::args::{AlgorithmArg, Format, ObjectiveArg, StrategyFormat};
 use crate::cli::outputs::{SolveOutput, UnknownVerdict, ZoneEvidence, ZoneVerdict};
 use crate::cli::session::{ErrorFormat, Session};
 use crate::diagnostic::Diagnostic;
+use crate::exec::fingerprint::Fingerprint;
 use crate::solver::{self, Decision, Options, Stats, Verdict};
 use crate::ta::{Network, Query};
 pub use args::Args;
@@ -94,6 +95,7 @@ fn solve_inputs(args: Args, session: &mut Session) -> Option<ExitCode> {
         }
     };
     let evidence = args.strategy.is_some() || args.explain;
+    let stamp = fingerprint(&loaded);
     let shown = progress_shown(session);
     if time {
         let target = match loaded.plans.as_slice() {
@@ -104,7 +106,9 @@ fn solve_inputs(args: Args, session: &mut Session) -> Option<ExitCode> {
             solver::optimal::time_optimal(&net, &query, target.as_ref(), opts)
         });
         return match outcome {
-            Ok(solver::optimal::TimeOutcome::Plain(d)) => report(&args, &d, None, session),
+            Ok(solver::optimal::TimeOutcome::Plain(d)) => {
+                report(&args, &d, None, stamp.as_ref(), session)
+            }
             Ok(solver::optimal::TimeOutcome::Optimal {
                 bound,
                 evidence: ev,
@@ -117,7 +121,7 @@ fn solve_inputs(args: Args, session: &mut Session) -> Option<ExitCode> {
                     stats,
                     evidence: evidence.then_some(ev),
                 };
-                report(&args, &d, Some((bound, solves)), session)
+                report(&args, &d, Some((bound, solves)), stamp.as_ref(), session)
             }
             Err(d) => {
                 let internal = d.code == "E0606" || d.code == "E0632";
@@ -143,7 +147,7 @@ fn solve_inputs(args: Args, session: &mut Session) -> Option<ExitCode> {
             });
         }
     };
-    let code = report(&args, &decision, None, session);
+    let code = report(&args, &decision, None, stamp.as_ref(), session);
     if args.explain
         && args.format == Format::Human
         && let Some(text) = super::readable::explain(&net, &query, &loaded, &decision)
@@ -201,11 +205,21 @@ fn with_progress<T>(
     out
 }
 
-/// Prints the decision; `optimum` is the time-optimal bound and the number of games solved.
+/// The fingerprint of the plan and domain solved (none for a network file), which
+/// the strategy file carries ([`crate::exec::fingerprint`]).
+fn fingerprint(loaded: &super::load::Loaded) -> Option<Fingerprint> {
+    let [p] = loaded.plans.as_slice() else { return None };
+    let domain = p.domain.and_then(|i| loaded.domains[i].as_ref());
+    Some(Fingerprint::of(&p.plan, domain))
+}
+
+/// Prints the decision; `optimum` is the time-optimal bound and the number of games
+/// solved; `stamp` the fingerprint the strategy file carries.
 fn report(
     args: &Args,
     decision: &Decision,
     optimum: Option<(i64, usize)>,
+    stamp: Option<&Fingerprint>,
     session: &mut Session,
 ) -> Option<ExitCode> {
     let peak = solver::game::memory_kib("VmHWM:");
@@ -234,12 +248,9 @@ fn report(
         Decision::Decided { verdict, stats, evidence } => {
             verdicts::note(*verdict);
             if let (Some(path), Some(ev)) = (&args.strategy, evidence) {
-                let bytes = if args.strategy_json() {
-                    serde_json::to_string_pretty(&ev.json).unwrap_or_default() + "\n"
-                } else {
-                    let sat = *verdict == Verdict::Controllable;
-                    crate::uppaal::verdict_lines(args.query, args.query, sat) + &ev.text
-                };
+                let sat = *verdict == Verdict::Controllable;
+                let text = crate::uppaal::verdict_lines(args.query, args.query, sat) + &ev.text;
+                let bytes = args.strategy_bytes(&ev.json, &text, stamp);
                 if let Err(d) = super::io::write_atomic(path, bytes.as_bytes(), &args.files) {
                     session.report([d]);
                 }

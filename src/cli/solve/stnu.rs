@@ -47,7 +47,7 @@ pub(super) fn run(args: &Args, loaded: &Loaded, session: &mut Session) -> Option
                 return Some(None);
             }
         };
-        return Some(decide(args, &net, session));
+        return Some(decide(args, &net, None, session));
     }
     if zones {
         return None;
@@ -77,7 +77,8 @@ pub(super) fn run(args: &Args, loaded: &Loaded, session: &mut Session) -> Option
     match stnu::recognise(domain, &p.plan, &opts) {
         Ok(rec) => {
             session.report(rec.warnings);
-            Some(decide(args, &rec.network, session))
+            let stamp = crate::exec::fingerprint::Fingerprint::of(&p.plan, Some(domain));
+            Some(decide(args, &rec.network, Some(&stamp), session))
         }
         Err(diags) if forced => {
             session.report(diags);
@@ -91,7 +92,14 @@ fn not_here(msg: &str) -> Diagnostic {
     Diagnostic::error("E0704", msg.to_string())
 }
 
-fn decide(args: &Args, net: &Network, session: &mut Session) -> Option<ExitCode> {
+/// Decides `net` and writes its evidence (with `stamp`, the fingerprint of the plan
+/// and domain it was recognised in, when there are).
+fn decide(
+    args: &Args,
+    net: &Network,
+    stamp: Option<&crate::exec::fingerprint::Fingerprint>,
+    session: &mut Session,
+) -> Option<ExitCode> {
     if let Err(m) = net.validate() {
         session.report([Diagnostic::error("E0703", m)]);
         return None;
@@ -110,11 +118,7 @@ fn decide(args: &Args, net: &Network, session: &mut Session) -> Option<ExitCode>
     };
     super::verdicts::note(verdict);
     if let Some(path) = &args.strategy {
-        let bytes = if args.strategy_json() {
-            serde_json::to_string_pretty(&json).unwrap_or_default() + "\n"
-        } else {
-            text.clone()
-        };
+        let bytes = args.strategy_bytes(&json, &text, stamp);
         if let Err(d) = crate::cli::io::write_atomic(path, bytes.as_bytes(), &args.files) {
             session.report([d]);
         }
