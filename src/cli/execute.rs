@@ -251,8 +251,9 @@ fn drive(
             },
             _ => Some(input.recv().unwrap_or(None)),
         };
+        let mut sent = Vec::new();
         let step = match got {
-            None => live.advance(clock.now(model).max(live.due().unwrap_or(0))),
+            None => live.advance(clock.now(model).max(live.due().unwrap_or(0)), &mut sent),
             Some(None) => {
                 let d = Diagnostic::error(
                     "E1024",
@@ -263,11 +264,11 @@ fn drive(
                 );
                 return failed(talk, Some(&live), d, model);
             }
-            Some(Some(line)) => message(&line, &mut live, clock, model),
+            Some(Some(line)) => message(&line, &mut live, clock, model, &mut sent),
         };
-        match step {
-            Ok(cs) => talk.commands(&cs),
-            Err(d) => return failed(talk, Some(&live), d, model),
+        talk.commands(&sent);
+        if let Err(d) = step {
+            return failed(talk, Some(&live), d, model);
         }
     }
 }
@@ -278,9 +279,10 @@ fn message<C: Controller>(
     live: &mut Live<C>,
     clock: &Clock,
     model: &PlanModel,
-) -> Result<Vec<Command>, Diagnostic> {
+    out: &mut Vec<Command>,
+) -> Result<(), Diagnostic> {
     if line.trim().is_empty() {
-        return Ok(Vec::new());
+        return Ok(());
     }
     let bad = |m: String| Diagnostic::error("E1021", format!("{m}: `{}`", line.trim()));
     let v: Value = serde_json::from_str(line).map_err(|e| bad(format!("not JSON ({e})")))?;
@@ -303,13 +305,13 @@ fn message<C: Controller>(
             }
             (false, _) => clock.now(model).max(live.now()),
         };
-        return live.observe(at, tok);
+        return live.observe(at, tok, out);
     }
     if v.get("now").is_some() {
         if !external {
             return Err(bad("`now` is the system's clock: run with `--clock external`".into()));
         }
-        return live.advance(time("now")?.unwrap_or(0));
+        return live.advance(time("now")?.unwrap_or(0), out);
     }
     Err(bad("expected `{\"ended\": TOKEN, \"at\": T}` or `{\"now\": T}`".into()))
 }

@@ -70,16 +70,20 @@ impl<'m, C: Controller> Live<'m, C> {
         c.into_iter().chain(late).min()
     }
 
-    /// Time passes to `t` with nothing observed: the controller's ends due by `t`.
-    pub fn advance(&mut self, t: Tick) -> Result<Vec<Command>, Diagnostic> {
-        let mut out = Vec::new();
-        self.advance_except(t, None, &mut out)?;
-        Ok(out)
+    /// Time passes to `t` with nothing observed: the controller's ends due by `t`
+    /// are pushed on `out` (also those decided before a violation is found).
+    pub fn advance(&mut self, t: Tick, out: &mut Vec<Command>) -> Result<(), Diagnostic> {
+        self.advance_except(t, None, out)
     }
 
     /// The system observed that nature's `token` (by name) ended at `t`: the
-    /// controller's ends due before, then its reaction at `t`.
-    pub fn observe(&mut self, t: Tick, token: &str) -> Result<Vec<Command>, Diagnostic> {
+    /// controller's ends due before, then its reaction at `t`, are pushed on `out`.
+    pub fn observe(
+        &mut self,
+        t: Tick,
+        token: &str,
+        out: &mut Vec<Command>,
+    ) -> Result<(), Diagnostic> {
         let model = self.model;
         let Some(g) = model.tokens.iter().position(|k| k.name == token) else {
             let names: Vec<&str> = nature_names(model).collect();
@@ -91,8 +95,7 @@ impl<'m, C: Controller> Live<'m, C> {
                 "`{token}` is the controller's token: tgac ends it (`{{\"end\": \"{token}\", ...}}`), the system does not"
             )));
         }
-        let mut out = Vec::new();
-        self.advance_except(t, Some(g), &mut out)?;
+        self.advance_except(t, Some(g), out)?;
         let Some(start) = self.started[g] else {
             let what =
                 if self.ex.end_of(g).is_some() { "has already ended" } else { "has not started" };
@@ -111,8 +114,7 @@ impl<'m, C: Controller> Live<'m, C> {
         }
         self.ex.observe(t, g)?;
         self.ended(g, t);
-        self.decide(t, &mut out)?;
-        Ok(out)
+        self.decide(t, out)
     }
 
     /// What happened so far: the completion (the last planned end so far) and the trace.
