@@ -531,14 +531,22 @@ fn simulate_from_a_strategy_file() {
     }
     // Without its fingerprint the file is read (W1020) and found not to fit (E1013).
     let text = std::fs::read_to_string(&s).unwrap();
-    let bare: String = text.lines().skip(1).map(|l| l.to_string() + "\n").collect();
+    let bare: String = text
+        .lines()
+        .filter(|l| !l.starts_with("// tgac fingerprint"))
+        .map(|l| l.to_string() + "\n")
+        .collect();
     std::fs::write(f("bare.txt"), &bare).unwrap();
     refused(&["simulate", ddl, early, "--strategy", &f("bare.txt")], "E1013");
     let (_, _, err) = run(&["simulate", ddl, early, "--strategy", &f("bare.txt")]);
     assert!(err.contains("W1020"), "{err}");
     run(&["solve", ddl, dc, "--strategy", &f("d.txt")]);
     let dtext = std::fs::read_to_string(f("d.txt")).unwrap();
-    let dbare: String = dtext.lines().skip(1).map(|l| l.to_string() + "\n").collect();
+    let dbare: String = dtext
+        .lines()
+        .filter(|l| !l.starts_with("// tgac fingerprint"))
+        .map(|l| l.to_string() + "\n")
+        .collect();
     std::fs::write(f("dbare.txt"), &dbare).unwrap();
     refused(&["simulate", ddl, early, "--strategy", &f("dbare.txt")], "E1013");
     std::fs::write(f("dbad.txt"), dtext.replace("not after", "nicht nach")).unwrap();

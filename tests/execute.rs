@@ -300,3 +300,16 @@ fn the_python_client_of_the_docs() {
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// An address tgac cannot listen on is E1025 (exit 1), before any message; W1020 and
+/// the codes of the protocol have explanations.
+#[test]
+fn cannot_listen() {
+    let out = tgac().args(["execute", DDL, DC, "--listen", "256.0.0.1:1"]).output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!((out.status.code(), out.stdout.len()), (Some(1), 0), "{err}");
+    assert!(err.contains("E1025"), "{err}");
+    for code in ["E1020", "W1020", "E1021", "E1022", "E1023", "E1024", "E1025"] {
+        assert!(tgac::cli::codes::lookup(code).is_some(), "{code} has no explanation");
+    }
+}

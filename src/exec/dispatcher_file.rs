@@ -19,7 +19,7 @@ use serde_json::Value;
 
 /// Does `text` look like a dispatcher's file (either form), or nature's cycle?
 pub fn is_dispatcher(text: &str) -> bool {
-    let body = skip_fingerprint(text);
+    let body = text;
     body.starts_with("STNU controller")
         || body.starts_with("nature wins")
         || (body.trim_start().starts_with('{')
@@ -28,20 +28,12 @@ pub fn is_dispatcher(text: &str) -> bool {
             }))
 }
 
-fn skip_fingerprint(text: &str) -> &str {
-    match text.strip_prefix("// tgac fingerprint ") {
-        Some(r) => r.split_once('\n').map_or("", |x| x.1),
-        None => text,
-    }
-}
-
 /// The dispatchable network of the file and its point names.
 pub fn read(file: FileId, text: &str) -> Result<(Dispatchable, Vec<String>), Diagnostic> {
     let err = |at: (usize, usize), msg: String| {
         Diagnostic::error("E1012", msg).at(Span::new(file, at.0, at.1), "here")
     };
-    let body = skip_fingerprint(text);
-    if body.starts_with("nature wins") || text.contains("\"stnu-negative-cycle\"") {
+    if text.starts_with("nature wins") || text.contains("\"stnu-negative-cycle\"") {
         return Err(Diagnostic::error(
             "E1015",
             "the controller file holds nature's negative cycle: the plan was not dynamically controllable when it was solved",
@@ -52,8 +44,7 @@ pub fn read(file: FileId, text: &str) -> Result<(Dispatchable, Vec<String>), Dia
     if text.trim_start().starts_with('{') {
         return read_json(text).map_err(|m| err((0, 1), m));
     }
-    let offset = text.len() - body.len();
-    read_text(body).map_err(|(at, m)| err((at.0 + offset, at.1 + offset), m))
+    read_text(text).map_err(|(at, m)| err(at, m))
 }
 
 fn read_json(text: &str) -> Result<(Dispatchable, Vec<String>), String> {
@@ -114,7 +105,7 @@ fn read_text(body: &str) -> Result<(Dispatchable, Vec<String>), TextError> {
             }
             continue;
         }
-        if k == 1 || l.is_empty() {
+        if k == 1 || l.is_empty() || super::fingerprint::is_line(l) {
             continue;
         }
         lines.push((at, parse_line(l).ok_or_else(|| (at, format!("unexpected line `{l}`")))?));

@@ -5,9 +5,9 @@
 //! on the command line do not change it; any change of a token, bound, relation,
 //! value, transition or synchronization does.
 //!
-//! In the files: a first line `// tgac fingerprint fnv1a64:0123456789abcdef plan P domain D`
-//! in the text forms (UPPAAL-TIGA's reader and tgac's skip the lines before
-//! `Strategy to win:`), a `"fingerprint": {"hash", "plan", "domain"}` member in JSON.
+//! In the files: a last line `// tgac fingerprint fnv1a64:0123456789abcdef plan P domain D`
+//! in the text forms (so that the TIGA text still starts as verifytga's output does), a
+//! `"fingerprint": {"hash", "plan", "domain"}` member in JSON.
 //! A file whose fingerprint differs from the plan's is E1020; a file without one
 //! (verifytga's own output, or one written before fingerprints) is read with W1020.
 
@@ -42,7 +42,7 @@ impl Fingerprint {
         }
     }
 
-    /// The text forms' first line (with its newline).
+    /// The text forms' last line (with its newline).
     pub fn line(&self) -> String {
         format!("{PREFIX}{} plan {} domain {}\n", self.hash, self.plan, self.domain)
     }
@@ -88,8 +88,8 @@ impl Fingerprint {
     }
 }
 
-/// The fingerprint `text` carries and its byte range: the first line of a text form,
-/// the `fingerprint` member of a JSON form.
+/// The fingerprint `text` carries and its byte range: the `// tgac fingerprint` line
+/// of a text form, the `fingerprint` member of a JSON form.
 pub fn find(text: &str) -> Option<(Fingerprint, (usize, usize))> {
     if text.trim_start().starts_with('{') {
         let v: Value = serde_json::from_str(text).ok()?;
@@ -98,13 +98,14 @@ pub fn find(text: &str) -> Option<(Fingerprint, (usize, usize))> {
         let at = text.find("\"fingerprint\"").map_or((0, 0), |i| (i, i + 13));
         return Some((Fingerprint { hash: s("hash"), plan: s("plan"), domain: s("domain") }, at));
     }
-    let first = text.lines().next()?;
+    let start = if text.starts_with(PREFIX) { 0 } else { text.find(&format!("\n{PREFIX}"))? + 1 };
+    let first = text[start..].lines().next()?;
     let rest = first.strip_prefix(PREFIX)?;
     let (hash, rest) = rest.split_once(' ').unwrap_or((rest, ""));
     let rest = rest.strip_prefix("plan ").unwrap_or(rest);
     let (plan, domain) = rest.split_once(" domain ").unwrap_or((rest, ""));
     let f = Fingerprint { hash: hash.into(), plan: plan.into(), domain: domain.trim().into() };
-    Some((f, (0, first.len())))
+    Some((f, (start, start + first.len())))
 }
 
 /// The JSON text of `v` without its `origin` members (keys sorted: serde_json's
@@ -123,6 +124,11 @@ fn strip_origins(v: &mut Value) {
         Value::Array(a) => a.iter_mut().for_each(strip_origins),
         _ => {}
     }
+}
+
+/// Is `line` the text forms' fingerprint line?
+pub fn is_line(line: &str) -> bool {
+    line.starts_with(PREFIX)
 }
 
 /// FNV-1a, 64 bits.
@@ -151,6 +157,8 @@ mod tests {
     fn lines_are_read_back() {
         let f = Fingerprint { hash: "fnv1a64:00ff".into(), plan: "p".into(), domain: "D".into() };
         assert_eq!(find(&f.line()).map(|x| x.0), Some(f.clone()));
+        let text = format!("Strategy to win:\n{}", f.line());
+        assert_eq!(find(&text), Some((f.clone(), (17, 17 + f.line().len() - 1))));
         let json = f.stamp_json(serde_json::json!({"player": "controller"})).to_string();
         assert_eq!(find(&json).map(|x| x.0), Some(f));
     }

@@ -304,8 +304,8 @@ impl Reader<'_> {
                 player = Some(Player::Nature);
                 continue;
             }
-            if player.is_none() {
-                continue; // verdict lines, verifytga's initial-state block
+            if player.is_none() || super::fingerprint::is_line(l) {
+                continue; // verdict lines, verifytga's initial-state block, the fingerprint
             }
             if let Some(s) = l.strip_prefix("State:") {
                 let disc = self.state_text(s, at)?;
@@ -496,7 +496,7 @@ refused too.",
         title: "the controller file belongs to another plan or domain",
         explanation: "Every controller file `tgac solve --strategy FILE` writes carries a \
 fingerprint of the plan and domain it was solved for: a 64-bit FNV-1a hash of their IR (as JSON, \
-keys sorted, source positions left out), on a first line `// tgac fingerprint fnv1a64:... plan P \
+keys sorted, source positions left out), on a last line `// tgac fingerprint fnv1a64:... plan P \
 domain D` in the text forms and in a `fingerprint` member in JSON. The plan and domain given to \
 `simulate` or `execute` have another fingerprint: a token, bound, relation, value or \
 synchronization differs (comments and layout do not count). Solve this plan again.",
@@ -504,7 +504,7 @@ synchronization differs (comments and layout do not count). Solve this plan agai
     CodeInfo {
         code: "W1020",
         title: "the controller file has no fingerprint",
-        explanation: "The file has no `// tgac fingerprint` first line or `fingerprint` member (it \
+        explanation: "The file has no `// tgac fingerprint` line or `fingerprint` member (it \
 was written by verifytga, by hand, or by an older tgac), so it cannot be checked to belong to the \
 plan given. A zone strategy is still read against the plan's network and checked in closed loop \
 (E1013, E1014); a dispatcher is still matched to the plan's time points (E1013).",

@@ -91,7 +91,10 @@ impl Args {
         match (self.strategy_json(), stamp) {
             (true, Some(f)) => pretty(&f.stamp_json(json.clone())),
             (true, None) => pretty(json),
-            (false, Some(f)) => f.line() + text,
+            (false, Some(f)) if text.ends_with('\n') || text.is_empty() => {
+                text.to_string() + &f.line()
+            }
+            (false, Some(f)) => format!("{text}\n{}", f.line()),
             (false, None) => text.to_string(),
         }
     }
