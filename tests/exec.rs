@@ -573,3 +573,43 @@ fn simulate_from_a_strategy_file() {
     refused(&["simulate", ddl, dc, "--strategy", &s, "--objective", "time"], "E1016");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// The fingerprint is the plan's and domain's content, not their text: a comment and
+/// blank lines added keep it (the file runs), a bound changed does not (E1020).
+#[test]
+fn fingerprint_is_content() {
+    let dir = std::env::temp_dir().join(format!("tgac-fingerprint-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let ctl = dir.join("dc.txt").display().to_string();
+    let out = tgac(&[
+        "-q",
+        "solve",
+        "examples/stnu/stnu.ddl",
+        "examples/stnu/dc.plan",
+        "--strategy",
+        &ctl,
+    ]);
+    assert!(out.status.success());
+    let plan = std::fs::read_to_string("examples/stnu/dc.plan").unwrap();
+    let commented = format!("// a comment of the user's\n\n{}", plan.replace(";", "; "));
+    let edited = plan.replacen("HORIZON 10;", "HORIZON 11;", 1);
+    assert_ne!(edited, plan);
+    for (text, ok) in [(commented, true), (edited, false)] {
+        let p = dir.join("dc.plan");
+        std::fs::write(&p, text).unwrap();
+        let args = [
+            "simulate",
+            "examples/stnu/stnu.ddl",
+            p.to_str().unwrap(),
+            "--strategy",
+            &ctl,
+            "--runs",
+            "2",
+        ];
+        let out = tgac(&args);
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.success(), ok, "{err}");
+        assert_eq!(err.contains("E1020"), !ok, "{err}");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
