@@ -54,7 +54,7 @@ pub(super) fn run(
                 return Some(None);
             }
         };
-        return Some(decide(args, &net, session).0);
+        return Some(decide(args, &net, None, session).0);
     }
     if zones {
         return None;
@@ -84,7 +84,8 @@ pub(super) fn run(
     match stnu::recognise(domain, &p.plan, &opts) {
         Ok(rec) => {
             session.report(rec.warnings.clone());
-            let (code, check) = decide(args, &rec.network, session);
+            let stamp = crate::exec::fingerprint::Fingerprint::of(&p.plan, Some(domain));
+            let (code, check) = decide(args, &rec.network, Some(&stamp), session);
             if let Some(Check::NotControllable(cycle)) = &check {
                 *counter = Some(super::counter::of_cycle(
                     &p.plan,
@@ -108,8 +109,15 @@ fn not_here(msg: &str) -> Diagnostic {
     Diagnostic::error("E0704", msg.to_string())
 }
 
-/// The exit code, and the verdict with its evidence when there is one.
-fn decide(args: &Args, net: &Network, session: &mut Session) -> (Option<ExitCode>, Option<Check>) {
+/// Decides `net` and writes its evidence (with `stamp`, the fingerprint of the plan
+/// and domain it was recognised in, when there are); the exit code, and the verdict
+/// with its evidence when there is one.
+fn decide(
+    args: &Args,
+    net: &Network,
+    stamp: Option<&crate::exec::fingerprint::Fingerprint>,
+    session: &mut Session,
+) -> (Option<ExitCode>, Option<Check>) {
     if let Err(m) = net.validate() {
         session.report([Diagnostic::error("E0703", m)]);
         return (None, None);
@@ -128,11 +136,7 @@ fn decide(args: &Args, net: &Network, session: &mut Session) -> (Option<ExitCode
     };
     super::verdicts::note(verdict);
     if let Some(path) = &args.strategy {
-        let bytes = if args.strategy_json() {
-            serde_json::to_string_pretty(&json).unwrap_or_default() + "\n"
-        } else {
-            text.clone()
-        };
+        let bytes = args.strategy_bytes(&json, &text, stamp);
         if let Err(d) = crate::cli::io::write_atomic(path, bytes.as_bytes(), &args.files) {
             session.report([d]);
         }
