@@ -16,6 +16,7 @@ pub mod exec;
 pub mod export;
 pub mod fuzzing;
 pub mod ir;
+pub mod lsp;
 pub mod picture;
 pub mod plan;
 pub mod planner;

@@ -21,6 +21,7 @@ pub mod io;
 pub mod limits;
 pub mod load;
 pub mod lowering;
+mod lsp;
 mod manpage;
 pub mod outputs;
 mod picture;
@@ -85,6 +86,8 @@ pub enum Command {
     Manpage(manpage::Args),
     /// Print the JSON Schema of a command's `--format json` output.
     Schema(schema::Args),
+    /// Run the language server over stdio (diagnostics, hover, definitions, completion, ...).
+    Lsp(lsp::Args),
 }
 
 pub fn main() -> ExitCode {
@@ -105,6 +108,9 @@ pub fn main() -> ExitCode {
         Command::Completions(args) => completions::run(args, Cli::command()),
         Command::Manpage(args) => manpage::run(args, Cli::command(), &mut session),
         Command::Schema(args) => schema::run(args),
+        Command::Lsp(args) => {
+            return if lsp::run(args) { ExitCode::SUCCESS } else { ExitCode::from(3) };
+        }
         Command::Convert(args) => convert::run(args, &mut session),
         Command::Dump(args) => dump::run(args, &mut session),
         Command::Fmt(args) => fmt::run(args, &mut session),

@@ -1,0 +1,104 @@
+//! `tgac lsp`: the language server over stdio. The transport (`lsp-server`'s
+//! connection: JSON-RPC with `Content-Length` headers) and the loop live here; the
+//! answers come from [`crate::lsp::Server`].
+//!
+//! The loop keeps the server responsive: every message waiting is handled before
+//! anything is analysed, so a burst of changes is analysed once, at the latest
+//! version of each document; and the analysis waits [`DEBOUNCE`] after the last
+//! change for the next one (a request is answered at once, on the latest text).
+
+use crate::lsp::{Server, analysis::Disk};
+use lsp_server::{Connection, Message};
+use std::path::{Path, PathBuf};
+use std::time::Duration;
+
+/// How long the server waits after a change for another before analysing.
+pub const DEBOUNCE: Duration = Duration::from_millis(30);
+
+#[derive(clap::Args, Debug)]
+pub struct Args {
+    /// Accepted for editors that pass it (the server always talks over stdio).
+    #[arg(long)]
+    pub stdio: bool,
+}
+
+/// The files beside a document, read from the file system.
+struct FileSystem;
+
+impl Disk for FileSystem {
+    fn read(&self, path: &Path) -> Option<String> {
+        std::fs::read(path).ok().map(|b| crate::source::decode(&b).text)
+    }
+
+    fn ddl_files(&self, dir: &Path) -> Vec<PathBuf> {
+        let Ok(entries) = std::fs::read_dir(dir) else { return Vec::new() };
+        let mut files: Vec<PathBuf> = entries
+            .flatten()
+            .map(|e| e.path())
+            .filter(|p| p.extension().is_some_and(|x| x == "ddl"))
+            .collect();
+        files.sort();
+        files
+    }
+}
+
+/// Runs the server until the client shuts it down; `false` on a protocol error.
+pub fn run(_args: Args) -> bool {
+    let (connection, io) = Connection::stdio();
+    let served = serve(&connection);
+    drop(connection);
+    let joined = io.join();
+    match (served, joined) {
+        (Ok(()), Ok(())) => true,
+        (Err(e), _) => {
+            eprintln!("tgac lsp: {e}");
+            false
+        }
+        (_, Err(e)) => {
+            eprintln!("tgac lsp: {e}");
+            false
+        }
+    }
+}
+
+fn serve(connection: &Connection) -> Result<(), String> {
+    let caps = serde_json::to_value(crate::lsp::capabilities()).map_err(|e| e.to_string())?;
+    let init = serde_json::json!({
+        "capabilities": caps,
+        "serverInfo": { "name": "tgac", "version": env!("CARGO_PKG_VERSION") },
+    });
+    let (id, _params) = connection.initialize_start().map_err(|e| e.to_string())?;
+    connection.initialize_finish(id, init).map_err(|e| e.to_string())?;
+    let mut server = Server::new(Box::new(FileSystem));
+    loop {
+        let msg = if server.has_stale() {
+            match connection.receiver.recv_timeout(DEBOUNCE) {
+                Ok(m) => m,
+                Err(crossbeam_timeout) if crossbeam_timeout.is_timeout() => {
+                    send(connection, server.flush())?;
+                    continue;
+                }
+                Err(_) => return Ok(()),
+            }
+        } else {
+            match connection.receiver.recv() {
+                Ok(m) => m,
+                Err(_) => return Ok(()),
+            }
+        };
+        if let Message::Request(req) = &msg
+            && connection.handle_shutdown(req).map_err(|e| e.to_string())?
+        {
+            return Ok(());
+        }
+        let out = server.handle(msg);
+        send(connection, out)?;
+    }
+}
+
+fn send(connection: &Connection, out: Vec<Message>) -> Result<(), String> {
+    for m in out {
+        connection.sender.send(m).map_err(|e| e.to_string())?;
+    }
+    Ok(())
+}

@@ -1,0 +1,400 @@
+//! `tgac lsp`: the language server's logic, apart from its transport. A [`Server`]
+//! takes the protocol's messages (JSON-RPC, as `lsp-server` reads them) and returns
+//! the messages to send; `cli::lsp` runs it over stdio. Every answer comes from the
+//! compiler's own passes ([`analysis`]): the parser, the checker, the plan checks,
+//! the lossless formatter, the solver.
+//!
+//! Changes are cheap: a change only stores the text and marks the document stale;
+//! the analysis runs when the transport is idle ([`Server::flush`], after its
+//! debounce) or when a request needs it, so that a burst of changes is analysed
+//! once, at its latest version.
+//!
+//! - [`convert`]: byte spans ↔ protocol positions, diagnostics;
+//! - [`analysis`]: one document checked with the domains it names;
+//! - [`index`]: every name, declared or used (definition, references, rename);
+//! - [`hover`], [`complete`], [`symbols`]: hover texts, completion, the outline;
+//! - [`actions`]: quick fixes, formatting, rename edits; [`solve`]: the counter-play.
+
+pub mod actions;
+pub mod analysis;
+pub mod complete;
+pub mod convert;
+pub mod hover;
+pub mod index;
+pub mod solve;
+pub mod symbols;
+
+use analysis::{Analysis, Disk, Doc};
+use lsp_server::{Message, Notification, Request, RequestId, Response};
+use lsp_types::{self as lsp, notification::Notification as _, request::Request as _};
+use std::collections::BTreeMap;
+
+/// An open document: its text, version, last analysis and counter-play.
+struct Open {
+    doc: Doc,
+    version: i32,
+    analysis: Option<Analysis>,
+    stale: bool,
+    /// Nature's counter-play of the last solve asked for (until the next change).
+    counter_play: Vec<lsp::Diagnostic>,
+}
+
+/// The server's state: the open documents and how to read the others.
+pub struct Server {
+    disk: Box<dyn Disk>,
+    open: BTreeMap<lsp::Url, Open>,
+    /// A document just solved, with the verdict: its diagnostics and a message to send.
+    solved: Option<(lsp::Url, String)>,
+}
+
+/// What the server can do, for the `initialize` answer.
+pub fn capabilities() -> lsp::ServerCapabilities {
+    lsp::ServerCapabilities {
+        text_document_sync: Some(lsp::TextDocumentSyncCapability::Kind(
+            lsp::TextDocumentSyncKind::FULL,
+        )),
+        hover_provider: Some(lsp::HoverProviderCapability::Simple(true)),
+        definition_provider: Some(lsp::OneOf::Left(true)),
+        references_provider: Some(lsp::OneOf::Left(true)),
+        rename_provider: Some(lsp::OneOf::Left(true)),
+        document_symbol_provider: Some(lsp::OneOf::Left(true)),
+        document_formatting_provider: Some(lsp::OneOf::Left(true)),
+        completion_provider: Some(lsp::CompletionOptions {
+            trigger_characters: Some(vec![".".into()]),
+            ..Default::default()
+        }),
+        code_action_provider: Some(lsp::CodeActionProviderCapability::Simple(true)),
+        execute_command_provider: Some(lsp::ExecuteCommandOptions {
+            commands: vec![actions::SOLVE_COMMAND.into()],
+            ..Default::default()
+        }),
+        ..Default::default()
+    }
+}
+
+fn notification<N: lsp::notification::Notification>(params: N::Params) -> Message {
+    Message::Notification(Notification::new(N::METHOD.to_string(), params))
+}
+
+fn ok(id: RequestId, result: impl serde::Serialize) -> Message {
+    Message::Response(Response::new_ok(id, result))
+}
+
+fn failed(id: RequestId, message: String) -> Message {
+    Message::Response(Response::new_err(id, lsp_server::ErrorCode::InvalidParams as i32, message))
+}
+
+impl Server {
+    pub fn new(disk: Box<dyn Disk>) -> Server {
+        Server { disk, open: BTreeMap::new(), solved: None }
+    }
+
+    /// Is some document changed and not analysed yet?
+    pub fn has_stale(&self) -> bool {
+        self.open.values().any(|o| o.stale)
+    }
+
+    /// Handles one message from the client; returns the messages to send.
+    pub fn handle(&mut self, msg: Message) -> Vec<Message> {
+        match msg {
+            Message::Request(req) => {
+                let mut out = self.flush();
+                out.push(self.request(req));
+                out.extend(self.solved_diagnostics());
+                out
+            }
+            Message::Notification(n) => {
+                self.notify(n);
+                Vec::new()
+            }
+            Message::Response(_) => Vec::new(),
+        }
+    }
+
+    /// Analyses every stale document at its latest version and returns its
+    /// diagnostics to publish.
+    pub fn flush(&mut self) -> Vec<Message> {
+        let docs: Vec<Doc> = self.open.values().map(|o| o.doc.clone()).collect();
+        let mut out = Vec::new();
+        for o in self.open.values_mut().filter(|o| o.stale) {
+            o.analysis = Some(analysis::analyse(&o.doc, &docs, self.disk.as_ref()));
+            o.stale = false;
+            out.push(publish(o));
+        }
+        out
+    }
+
+    fn notify(&mut self, n: Notification) {
+        use lsp::notification as note;
+        match n.method.as_str() {
+            note::DidOpenTextDocument::METHOD => {
+                let Ok(p) = serde_json::from_value::<lsp::DidOpenTextDocumentParams>(n.params)
+                else {
+                    return;
+                };
+                let doc = Doc { uri: p.text_document.uri.clone(), text: p.text_document.text };
+                let open = Open {
+                    doc,
+                    version: p.text_document.version,
+                    analysis: None,
+                    stale: true,
+                    counter_play: Vec::new(),
+                };
+                self.open.insert(p.text_document.uri.clone(), open);
+                self.mark_dependents(&p.text_document.uri);
+            }
+            note::DidChangeTextDocument::METHOD => {
+                let Ok(p) = serde_json::from_value::<lsp::DidChangeTextDocumentParams>(n.params)
+                else {
+                    return;
+                };
+                let uri = p.text_document.uri;
+                let Some(o) = self.open.get_mut(&uri) else { return };
+                if let Some(last) = p.content_changes.into_iter().last() {
+                    o.doc.text = last.text;
+                }
+                o.version = p.text_document.version;
+                o.stale = true;
+                o.counter_play.clear();
+                self.mark_dependents(&uri);
+            }
+            note::DidCloseTextDocument::METHOD => {
+                let Ok(p) = serde_json::from_value::<lsp::DidCloseTextDocumentParams>(n.params)
+                else {
+                    return;
+                };
+                self.open.remove(&p.text_document.uri);
+                self.mark_dependents(&p.text_document.uri);
+            }
+            _ => {}
+        }
+    }
+
+    /// Marks stale the documents whose analysis read `uri` (a domain a plan names).
+    fn mark_dependents(&mut self, uri: &lsp::Url) {
+        for o in self.open.values_mut() {
+            if o.analysis.as_ref().is_some_and(|a| a.uris.contains(uri)) {
+                o.stale = true;
+            }
+        }
+    }
+
+    fn request(&mut self, req: Request) -> Message {
+        use lsp::request as r;
+        let id = req.id.clone();
+        let result = match req.method.as_str() {
+            r::HoverRequest::METHOD => self.with_pos(req, |a, off, _| {
+                let (span, text) = hover::hover(a, off)?;
+                let contents = lsp::HoverContents::Markup(lsp::MarkupContent {
+                    kind: lsp::MarkupKind::Markdown,
+                    value: text,
+                });
+                Some(lsp::Hover {
+                    contents,
+                    range: Some(convert::range(a.text(Analysis::DOC), span)),
+                })
+            }),
+            r::GotoDefinition::METHOD => self.with_pos(req, |a, off, _| {
+                let occ = a.index.at(Analysis::DOC, off)?;
+                let locs: Vec<lsp::Location> =
+                    a.index.declarations(&occ.key).map(|o| location(a, o.span)).collect();
+                (!locs.is_empty()).then_some(lsp::GotoDefinitionResponse::Array(locs))
+            }),
+            r::References::METHOD => self.with_pos(req, |a, off, _| {
+                let occ = a.index.at(Analysis::DOC, off)?;
+                Some(a.index.all(&occ.key).iter().map(|o| location(a, o.span)).collect::<Vec<_>>())
+            }),
+            r::Completion::METHOD => self.with_pos(req, |a, off, _| {
+                Some(lsp::CompletionResponse::Array(complete::complete(a, off)))
+            }),
+            r::Rename::METHOD => return self.rename(req),
+            r::DocumentSymbolRequest::METHOD => {
+                self.with_doc::<lsp::DocumentSymbolParams, _>(req, |a, _| {
+                    let tree = a.trees[0].as_ref()?;
+                    Some(lsp::DocumentSymbolResponse::Nested(symbols::document_symbols(
+                        tree,
+                        a.text(Analysis::DOC),
+                    )))
+                })
+            }
+            r::Formatting::METHOD => self
+                .with_doc::<lsp::DocumentFormattingParams, _>(req, |a, _| {
+                    actions::format(a.text(Analysis::DOC))
+                }),
+            r::CodeActionRequest::METHOD => {
+                self.with_doc::<lsp::CodeActionParams, _>(req, |a, p| {
+                    let text = a.text(Analysis::DOC);
+                    let (s, e) =
+                        (convert::offset(text, p.range.start), convert::offset(text, p.range.end));
+                    let span = crate::source::Span::new(Analysis::DOC, s, e);
+                    Some(actions::code_actions(a, &p.text_document.uri, span))
+                })
+            }
+            r::ExecuteCommand::METHOD => return self.execute(req),
+            _ => {
+                return Message::Response(Response::new_err(
+                    id,
+                    lsp_server::ErrorCode::MethodNotFound as i32,
+                    format!("tgac lsp does not answer `{}`", req.method),
+                ));
+            }
+        };
+        match result {
+            Ok(v) => ok(id, v),
+            Err(m) => failed(id, m),
+        }
+    }
+
+    fn analysis(&self, uri: &lsp::Url) -> Result<&Analysis, String> {
+        self.open
+            .get(uri)
+            .and_then(|o| o.analysis.as_ref())
+            .ok_or_else(|| format!("`{uri}` is not open"))
+    }
+
+    /// Answers a request about a position of a document.
+    fn with_pos<T: serde::Serialize>(
+        &self,
+        req: Request,
+        answer: impl FnOnce(&Analysis, usize, &lsp::TextDocumentPositionParams) -> Option<T>,
+    ) -> Result<serde_json::Value, String> {
+        #[derive(serde::Deserialize)]
+        struct AtPosition {
+            #[serde(flatten)]
+            pos: lsp::TextDocumentPositionParams,
+        }
+        let p: AtPosition = serde_json::from_value(req.params).map_err(|e| e.to_string())?;
+        let a = self.analysis(&p.pos.text_document.uri)?;
+        let off = convert::offset(a.text(Analysis::DOC), p.pos.position);
+        Ok(serde_json::to_value(answer(a, off, &p.pos)).unwrap_or_default())
+    }
+
+    /// Answers a request about a whole document.
+    fn with_doc<P, T>(
+        &self,
+        req: Request,
+        answer: impl FnOnce(&Analysis, &P) -> Option<T>,
+    ) -> Result<serde_json::Value, String>
+    where
+        P: serde::de::DeserializeOwned + HasDocument,
+        T: serde::Serialize,
+    {
+        let p: P = serde_json::from_value(req.params).map_err(|e| e.to_string())?;
+        let a = self.analysis(p.uri())?;
+        Ok(serde_json::to_value(answer(a, &p)).unwrap_or_default())
+    }
+
+    fn rename(&self, req: Request) -> Message {
+        let id = req.id.clone();
+        let p: lsp::RenameParams = match serde_json::from_value(req.params) {
+            Ok(p) => p,
+            Err(e) => return failed(id, e.to_string()),
+        };
+        let uri = &p.text_document_position.text_document.uri;
+        let edit = self.analysis(uri).and_then(|a| {
+            let off = convert::offset(a.text(Analysis::DOC), p.text_document_position.position);
+            actions::rename(a, off, &p.new_name)
+        });
+        match edit {
+            Ok(e) => ok(id, e),
+            Err(m) => failed(id, m),
+        }
+    }
+
+    /// `tgac.solve URI`: solves the plan and keeps nature's counter-play to publish.
+    fn execute(&mut self, req: Request) -> Message {
+        let id = req.id.clone();
+        let p: lsp::ExecuteCommandParams = match serde_json::from_value(req.params) {
+            Ok(p) => p,
+            Err(e) => return failed(id, e.to_string()),
+        };
+        if p.command != actions::SOLVE_COMMAND {
+            return failed(id, format!("unknown command `{}`", p.command));
+        }
+        let Some(uri) =
+            p.arguments.first().and_then(|v| serde_json::from_value::<lsp::Url>(v.clone()).ok())
+        else {
+            return failed(id, "`tgac.solve` takes the document's URI".into());
+        };
+        let solved = self.analysis(&uri).and_then(solve::solve);
+        let Some(o) = self.open.get_mut(&uri) else {
+            return failed(id, format!("`{uri}` is not open"));
+        };
+        match solved {
+            Ok(s) => {
+                let file = o.analysis.as_ref().map(|a| a.sources.get(Analysis::DOC).clone());
+                o.counter_play = file
+                    .map(|f| {
+                        s.counter_play.iter().map(|d| convert::diagnostic(d, &f, &uri)).collect()
+                    })
+                    .unwrap_or_default();
+                o.stale = false;
+                let answer = serde_json::json!({ "summary": s.summary, "counterPlay": o.counter_play.len() });
+                self.solved = Some((uri, s.summary));
+                ok(id, answer)
+            }
+            Err(m) => failed(id, m),
+        }
+    }
+}
+
+impl Server {
+    /// After a solve: the document's diagnostics with the counter-play, and the verdict.
+    fn solved_diagnostics(&mut self) -> Vec<Message> {
+        let Some((uri, summary)) = self.solved.take() else { return Vec::new() };
+        let Some(o) = self.open.get(&uri) else { return Vec::new() };
+        let typ = if o.counter_play.is_empty() {
+            lsp::MessageType::INFO
+        } else {
+            lsp::MessageType::WARNING
+        };
+        let shown = lsp::ShowMessageParams { typ, message: format!("tgac solve: {summary}") };
+        vec![publish(o), notification::<lsp::notification::ShowMessage>(shown)]
+    }
+}
+
+/// The document's diagnostics (the checks', then the counter-play's), to publish.
+fn publish(o: &Open) -> Message {
+    let mut diagnostics: Vec<lsp::Diagnostic> = match &o.analysis {
+        Some(a) => {
+            let file = a.sources.get(Analysis::DOC);
+            a.doc_diagnostics().map(|d| convert::diagnostic(d, file, &o.doc.uri)).collect()
+        }
+        None => Vec::new(),
+    };
+    diagnostics.extend(o.counter_play.iter().cloned());
+    let params = lsp::PublishDiagnosticsParams {
+        uri: o.doc.uri.clone(),
+        diagnostics,
+        version: Some(o.version),
+    };
+    notification::<lsp::notification::PublishDiagnostics>(params)
+}
+
+fn location(a: &Analysis, span: crate::source::Span) -> lsp::Location {
+    let f = span.file;
+    lsp::Location { uri: a.uris[f.0 as usize].clone(), range: convert::range(a.text(f), span) }
+}
+
+/// Requests about a whole document.
+trait HasDocument {
+    fn uri(&self) -> &lsp::Url;
+}
+
+impl HasDocument for lsp::DocumentSymbolParams {
+    fn uri(&self) -> &lsp::Url {
+        &self.text_document.uri
+    }
+}
+
+impl HasDocument for lsp::DocumentFormattingParams {
+    fn uri(&self) -> &lsp::Url {
+        &self.text_document.uri
+    }
+}
+
+impl HasDocument for lsp::CodeActionParams {
+    fn uri(&self) -> &lsp::Url {
+        &self.text_document.uri
+    }
+}
