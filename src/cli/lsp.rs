@@ -5,7 +5,9 @@
 //! The loop keeps the server responsive: every message waiting is handled before
 //! anything is analysed, so a burst of changes is analysed once, at the latest
 //! version of each document; and the analysis waits [`DEBOUNCE`] after the last
-//! change for the next one (a request is answered at once, on the latest text).
+//! change for the next one (a request is answered at once, on the latest text). A
+//! solve asked for runs on a thread of its own, so that the server goes on
+//! answering; a change of its document before it ends makes it moot.
 
 use crate::lsp::{Server, analysis::Disk};
 use lsp_server::{Connection, Message};
@@ -14,6 +16,9 @@ use std::time::Duration;
 
 /// How long the server waits after a change for another before analysing.
 pub const DEBOUNCE: Duration = Duration::from_millis(30);
+
+/// How often the loop looks for the end of a solve running on its thread.
+const SOLVE_POLL: Duration = Duration::from_millis(20);
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
@@ -71,27 +76,34 @@ fn serve(connection: &Connection) -> Result<(), String> {
     connection.initialize_finish(id, init).map_err(|e| e.to_string())?;
     let mut server = Server::new(Box::new(FileSystem));
     loop {
-        let msg = if server.has_stale() {
-            match connection.receiver.recv_timeout(DEBOUNCE) {
-                Ok(m) => m,
-                Err(crossbeam_timeout) if crossbeam_timeout.is_timeout() => {
-                    send(connection, server.flush())?;
-                    continue;
-                }
-                Err(_) => return Ok(()),
-            }
+        let wait = if server.has_stale() {
+            Some(DEBOUNCE)
+        } else if server.is_solving() {
+            Some(SOLVE_POLL)
         } else {
-            match connection.receiver.recv() {
-                Ok(m) => m,
-                Err(_) => return Ok(()),
+            None
+        };
+        let received = match wait {
+            Some(t) => connection.receiver.recv_timeout(t).map_err(|e| e.is_timeout()),
+            None => connection.receiver.recv().map_err(|_| false),
+        };
+        let msg = match received {
+            Ok(m) => m,
+            Err(true) => {
+                let mut out = server.flush();
+                out.extend(server.poll());
+                send(connection, out)?;
+                continue;
             }
+            Err(false) => return Ok(()),
         };
         if let Message::Request(req) = &msg
             && connection.handle_shutdown(req).map_err(|e| e.to_string())?
         {
             return Ok(());
         }
-        let out = server.handle(msg);
+        let mut out = server.handle(msg);
+        out.extend(server.poll());
         send(connection, out)?;
     }
 }

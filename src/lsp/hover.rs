@@ -106,8 +106,7 @@ fn dedent(s: &str) -> String {
     for l in lines.iter().skip(1) {
         out.push('\n');
         let cut = (l.len() - l.trim_start().len()).min(indent);
-        let keep = if l.trim_start().starts_with('}') { "" } else { "    " };
-        out += &format!("{keep}{}", &l[cut..]);
+        out += &l[cut..];
     }
     out
 }

@@ -43,8 +43,17 @@ struct Open {
 pub struct Server {
     disk: Box<dyn Disk>,
     open: BTreeMap<lsp::Url, Open>,
-    /// A document just solved, with the verdict: its diagnostics and a message to send.
-    solved: Option<(lsp::Url, String)>,
+    /// The solves running on threads of their own.
+    solving: Vec<Solving>,
+}
+
+/// A solve asked for and not answered yet.
+struct Solving {
+    id: RequestId,
+    uri: lsp::Url,
+    /// The version of the document it solves: a change since makes it moot.
+    version: i32,
+    result: std::sync::mpsc::Receiver<Result<solve::Solved, String>>,
 }
 
 /// What the server can do, for the `initialize` answer.
@@ -86,7 +95,7 @@ fn failed(id: RequestId, message: String) -> Message {
 
 impl Server {
     pub fn new(disk: Box<dyn Disk>) -> Server {
-        Server { disk, open: BTreeMap::new(), solved: None }
+        Server { disk, open: BTreeMap::new(), solving: Vec::new() }
     }
 
     /// Is some document changed and not analysed yet?
@@ -99,13 +108,16 @@ impl Server {
         match msg {
             Message::Request(req) => {
                 let mut out = self.flush();
-                out.push(self.request(req));
-                out.extend(self.solved_diagnostics());
+                if req.method == <lsp::request::ExecuteCommand as lsp::request::Request>::METHOD {
+                    out.extend(self.execute(req));
+                } else {
+                    out.push(self.request(req));
+                }
                 out
             }
             Message::Notification(n) => {
                 self.notify(n);
-                Vec::new()
+                self.moot_solves()
             }
             Message::Response(_) => Vec::new(),
         }
@@ -230,7 +242,6 @@ impl Server {
                     Some(actions::code_actions(a, &p.text_document.uri, span))
                 })
             }
-            r::ExecuteCommand::METHOD => return self.execute(req),
             _ => {
                 return Message::Response(Response::new_err(
                     id,
@@ -301,56 +312,102 @@ impl Server {
         }
     }
 
-    /// `tgac.solve URI`: solves the plan and keeps nature's counter-play to publish.
-    fn execute(&mut self, req: Request) -> Message {
+    /// `tgac.solve URI`: starts the solve of the document's plan on a thread; the
+    /// answer comes from [`Server::poll`].
+    fn execute(&mut self, req: Request) -> Option<Message> {
         let id = req.id.clone();
         let p: lsp::ExecuteCommandParams = match serde_json::from_value(req.params) {
             Ok(p) => p,
-            Err(e) => return failed(id, e.to_string()),
+            Err(e) => return Some(failed(id, e.to_string())),
         };
         if p.command != actions::SOLVE_COMMAND {
-            return failed(id, format!("unknown command `{}`", p.command));
+            return Some(failed(id, format!("unknown command `{}`", p.command)));
         }
         let Some(uri) =
             p.arguments.first().and_then(|v| serde_json::from_value::<lsp::Url>(v.clone()).ok())
         else {
-            return failed(id, "`tgac.solve` takes the document's URI".into());
+            return Some(failed(id, "`tgac.solve` takes the document's URI".into()));
         };
-        let solved = self.analysis(&uri).and_then(solve::solve);
-        let Some(o) = self.open.get_mut(&uri) else {
-            return failed(id, format!("`{uri}` is not open"));
+        let job = match self.analysis(&uri).and_then(solve::job) {
+            Ok(job) => job,
+            Err(m) => return Some(failed(id, m)),
         };
-        match solved {
-            Ok(s) => {
-                let file = o.analysis.as_ref().map(|a| a.sources.get(Analysis::DOC).clone());
-                o.counter_play = file
-                    .map(|f| {
-                        s.counter_play.iter().map(|d| convert::diagnostic(d, &f, &uri)).collect()
-                    })
-                    .unwrap_or_default();
-                o.stale = false;
-                let answer = serde_json::json!({ "summary": s.summary, "counterPlay": o.counter_play.len() });
-                self.solved = Some((uri, s.summary));
-                ok(id, answer)
-            }
-            Err(m) => failed(id, m),
-        }
+        let (tx, result) = std::sync::mpsc::channel();
+        std::thread::spawn(move || {
+            let _ = tx.send(job.run());
+        });
+        let version = self.open.get(&uri).map_or(0, |o| o.version);
+        self.solving.push(Solving { id, uri, version, result });
+        None
     }
-}
 
-impl Server {
-    /// After a solve: the document's diagnostics with the counter-play, and the verdict.
-    fn solved_diagnostics(&mut self) -> Vec<Message> {
-        let Some((uri, summary)) = self.solved.take() else { return Vec::new() };
-        let Some(o) = self.open.get(&uri) else { return Vec::new() };
+    /// Is a solve running?
+    pub fn is_solving(&self) -> bool {
+        !self.solving.is_empty()
+    }
+
+    /// The answers of the solves that ended: the response, the document's
+    /// diagnostics with nature's counter-play, and the verdict as a message.
+    pub fn poll(&mut self) -> Vec<Message> {
+        let mut out = Vec::new();
+        let mut running = Vec::new();
+        for s in std::mem::take(&mut self.solving) {
+            match s.result.try_recv() {
+                Err(std::sync::mpsc::TryRecvError::Empty) => running.push(s),
+                Err(std::sync::mpsc::TryRecvError::Disconnected) => {
+                    out.push(failed(s.id, "the solve stopped without an answer".into()));
+                }
+                Ok(result) => out.extend(self.solved(s, result)),
+            }
+        }
+        self.solving = running;
+        out
+    }
+
+    fn solved(&mut self, s: Solving, result: Result<solve::Solved, String>) -> Vec<Message> {
+        let o = match self.open.get_mut(&s.uri) {
+            Some(o) if o.version == s.version => o,
+            _ => return vec![moot(s.id)],
+        };
+        let solved = match result {
+            Ok(solved) => solved,
+            Err(m) => return vec![failed(s.id, m)],
+        };
+        if let Some(a) = &o.analysis {
+            let file = a.sources.get(Analysis::DOC);
+            o.counter_play =
+                solved.counter_play.iter().map(|d| convert::diagnostic(d, file, &s.uri)).collect();
+        }
+        let answer =
+            serde_json::json!({ "summary": solved.summary, "counterPlay": o.counter_play.len() });
         let typ = if o.counter_play.is_empty() {
             lsp::MessageType::INFO
         } else {
             lsp::MessageType::WARNING
         };
-        let shown = lsp::ShowMessageParams { typ, message: format!("tgac solve: {summary}") };
-        vec![publish(o), notification::<lsp::notification::ShowMessage>(shown)]
+        let shown =
+            lsp::ShowMessageParams { typ, message: format!("tgac solve: {}", solved.summary) };
+        vec![publish(o), notification::<lsp::notification::ShowMessage>(shown), ok(s.id, answer)]
     }
+
+    /// The solves of documents changed (or closed) since they started, answered as
+    /// moot; their threads' results are dropped.
+    fn moot_solves(&mut self) -> Vec<Message> {
+        let (moot_now, running): (Vec<Solving>, Vec<Solving>) = std::mem::take(&mut self.solving)
+            .into_iter()
+            .partition(|s| self.open.get(&s.uri).is_none_or(|o| o.version != s.version));
+        self.solving = running;
+        moot_now.into_iter().map(|s| moot(s.id)).collect()
+    }
+}
+
+/// The answer to a solve whose document changed while it ran.
+fn moot(id: RequestId) -> Message {
+    Message::Response(Response::new_err(
+        id,
+        lsp_server::ErrorCode::ContentModified as i32,
+        "the document changed while the plan was solved: ask again".into(),
+    ))
 }
 
 /// The document's diagnostics (the checks', then the counter-play's), to publish.
@@ -398,3 +455,6 @@ impl HasDocument for lsp::CodeActionParams {
         &self.text_document.uri
     }
 }
+
+#[cfg(test)]
+mod tests;

@@ -4,7 +4,7 @@
 //! and when nature wins, its counter-play as diagnostics on the tokens and
 //! relations involved. Never run on a keystroke.
 
-use super::analysis::{Analysis, PlanInfo};
+use super::analysis::Analysis;
 use crate::diagnostic::Diagnostic;
 use crate::solver::{self, Decision, Verdict, strategy::Action};
 use crate::source::Span;
@@ -21,8 +21,14 @@ pub struct Solved {
     pub counter_play: Vec<Diagnostic>,
 }
 
-/// Solves the document's plan; `Err` says why it could not be solved.
-pub fn solve(a: &Analysis) -> Result<Solved, String> {
+/// What a solve needs, taken from an analysis so that it can run on a thread of its own.
+pub struct Job {
+    plan: crate::ir::Plan,
+    domain: Option<crate::ir::Domain>,
+}
+
+/// The document's plan, ready to solve; `Err` says why it cannot be solved.
+pub fn job(a: &Analysis) -> Result<Job, String> {
     if crate::diagnostic::has_errors(&a.diagnostics) {
         return Err("the plan has errors: fix them first (see the diagnostics)".into());
     }
@@ -31,15 +37,27 @@ pub fn solve(a: &Analysis) -> Result<Solved, String> {
         .iter()
         .find(|p| p.plan.origin.span.is_none_or(|s| s.file == Analysis::DOC))
         .ok_or("this file holds no plan")?;
-    let domain = info.domain.and_then(|i| a.domains[i].as_ref());
-    let opts = Options::default();
-    if let Some(domain) = domain
-        && let Ok(rec) = stnu::recognise(domain, &info.plan, &opts)
-        && rec.network.validate().is_ok()
-    {
-        return Ok(stnu_verdict(&rec.network, stnu::check(&rec.network)));
+    let domain = info.domain.and_then(|i| a.domains[i].clone());
+    Ok(Job { plan: info.plan.clone(), domain })
+}
+
+impl Job {
+    /// Solves the plan: the STNU path when it is an STNU, else zones.
+    pub fn run(self) -> Result<Solved, String> {
+        let opts = Options::default();
+        if let Some(domain) = &self.domain
+            && let Ok(rec) = stnu::recognise(domain, &self.plan, &opts)
+            && rec.network.validate().is_ok()
+        {
+            return Ok(stnu_verdict(&rec.network, stnu::check(&rec.network)));
+        }
+        zones(&self.plan, self.domain.as_ref(), &opts)
     }
-    zones(info, domain, &opts)
+}
+
+/// Solves the document's plan at once (see [`job`] and [`Job::run`]).
+pub fn solve(a: &Analysis) -> Result<Solved, String> {
+    job(a)?.run()
 }
 
 fn note(span: Span, message: String) -> Diagnostic {
@@ -99,11 +117,11 @@ fn push_once(diags: &mut Vec<Diagnostic>, d: Diagnostic) {
 /// The zone solver on the paper encoding; nature's counter-play's moves on the
 /// tokens their edges come from.
 fn zones(
-    info: &PlanInfo,
+    plan: &crate::ir::Plan,
     domain: Option<&crate::ir::Domain>,
     opts: &Options,
 ) -> Result<Solved, String> {
-    let (net, diags) = lower::lower(domain, &info.plan, opts);
+    let (net, diags) = lower::lower(domain, plan, opts);
     let net = net.filter(|_| !crate::diagnostic::has_errors(&diags)).ok_or_else(|| {
         diags
             .iter()
