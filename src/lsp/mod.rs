@@ -115,6 +115,9 @@ impl Server {
                 }
                 out
             }
+            Message::Notification(n) if n.method == lsp::notification::Cancel::METHOD => {
+                self.cancel(n)
+            }
             Message::Notification(n) => {
                 self.notify(n);
                 self.moot_solves()
@@ -398,6 +401,26 @@ impl Server {
             .partition(|s| self.open.get(&s.uri).is_none_or(|o| o.version != s.version));
         self.solving = running;
         moot_now.into_iter().map(|s| moot(s.id)).collect()
+    }
+}
+
+impl Server {
+    /// `$/cancelRequest` of a running solve: answered as cancelled, its result dropped.
+    fn cancel(&mut self, n: Notification) -> Vec<Message> {
+        let Ok(p) = serde_json::from_value::<lsp::CancelParams>(n.params) else {
+            return Vec::new();
+        };
+        let id: RequestId = match p.id {
+            lsp::NumberOrString::Number(i) => i.into(),
+            lsp::NumberOrString::String(s) => s.into(),
+        };
+        let (gone, running): (Vec<Solving>, Vec<Solving>) =
+            std::mem::take(&mut self.solving).into_iter().partition(|s| s.id == id);
+        self.solving = running;
+        let code = lsp_server::ErrorCode::RequestCanceled as i32;
+        gone.into_iter()
+            .map(|s| Message::Response(Response::new_err(s.id, code, "cancelled".into())))
+            .collect()
     }
 }
 

@@ -119,7 +119,7 @@ fn note(method: &str, params: serde_json::Value) -> Message {
 }
 
 #[test]
-fn a_change_during_a_solve_makes_it_moot() {
+fn a_change_during_a_solve_makes_it_moot_and_a_cancel_cancels_it() {
     let plan =
         std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/examples/stnu/not_dc.plan"))
             .unwrap();
@@ -148,4 +148,14 @@ fn a_change_during_a_solve_makes_it_moot() {
         Some(lsp_server::ErrorCode::ContentModified as i32)
     );
     assert!(!s.is_solving() && s.poll().is_empty());
+    // a solve the client cancels
+    let params = serde_json::json!({ "command": "tgac.solve", "arguments": ["file:///t/p.plan"] });
+    s.handle(Message::Request(Request::new(8.into(), "workspace/executeCommand".into(), params)));
+    let out = s.handle(note("$/cancelRequest", serde_json::json!({ "id": 8 })));
+    let [Message::Response(r)] = out.as_slice() else { panic!("{out:?}") };
+    assert_eq!(
+        r.error.as_ref().map(|e| e.code),
+        Some(lsp_server::ErrorCode::RequestCanceled as i32)
+    );
+    assert!(!s.is_solving());
 }
