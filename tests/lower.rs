@@ -443,6 +443,7 @@ fn release_domain(rest_lb: i64) -> tgac::ir::Domain {
         ],
         syncs: Vec::new(),
         par_types: Vec::new(),
+        resources: Vec::new(),
         origin: o("Release"),
     }
 }
@@ -461,6 +462,8 @@ fn release_plan(arm: Vec<tgac::ir::Token>) -> tgac::ir::Plan {
             ),
         ],
         relations: Vec::new(),
+        resources: Vec::new(),
+        resource_relations: Vec::new(),
         origin: o("release"),
     }
 }
@@ -558,6 +561,7 @@ fn uncontrollable_names_may_be_qualified() {
         state_vars: vec![go("A", "a"), go("B", "b")],
         syncs: Vec::new(),
         par_types: Vec::new(),
+        resources: Vec::new(),
         origin: o("Two"),
     };
     let tl = |name: &str| {
@@ -576,6 +580,8 @@ fn uncontrollable_names_may_be_qualified() {
         horizon: 20,
         timelines: vec![tl("A.a"), tl("B.b")],
         relations: Vec::new(),
+        resources: Vec::new(),
+        resource_relations: Vec::new(),
         origin: o("two"),
     };
     // entries → controllability of (A's Go, B's Go), or None for E0512
@@ -654,6 +660,8 @@ fn a_released_trigger_is_not_checked_against_its_synchronization() {
             origin: o("w"),
         }],
         relations: vec![during_rel()],
+        uses: Vec::new(),
+        use_relations: Vec::new(),
         origin: o("body"),
     };
     d.syncs.push(Synchronization { sv: 0, value: 0, bodies: vec![body], origin: o("sync") });

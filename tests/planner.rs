@@ -105,6 +105,58 @@ fn problems_that_plan_give_the_tokens_they_expect() {
     assert!(n >= 1);
 }
 
+/// Plans with resources (docs/resources.md): every `tests/planner/*.tplan` whose first
+/// line is `// check: CODE` gives that code under `tgac check` (an error: exit 1).
+#[test]
+fn resource_profiles_are_checked() {
+    let dir = Path::new(ROOT).join("tests/planner");
+    let mut n = 0;
+    for e in std::fs::read_dir(&dir).unwrap() {
+        let path = e.unwrap().path();
+        let text = std::fs::read_to_string(&path).unwrap();
+        let Some(code) = text.lines().next().and_then(|l| l.strip_prefix("// check: ")) else {
+            continue;
+        };
+        let dom = text.lines().find_map(|l| l.strip_prefix("// domain: ")).unwrap();
+        let dom = dir.join(dom).display().to_string();
+        let (rc, _, err) = tgac(&["check", &dom, path.to_str().unwrap(), "--error-format", "json"]);
+        assert_eq!(rc, if code.starts_with('E') { 1 } else { 0 }, "{}: {err}", path.display());
+        assert!(err.contains(&format!("\"{code}\"")), "{}: {err}", path.display());
+        n += 1;
+    }
+    assert!(n >= 3);
+}
+
+/// A plan with a resource timeline, as `tgac plan` writes it, reads back and writes the
+/// same text; the zones refuse it (E0526) while the STNU path decides it.
+#[test]
+fn a_plan_with_resources_round_trips_and_stays_on_the_stnu_path() {
+    let dir = Path::new(ROOT).join("tests/planner");
+    let dom = dir.join("two_arms.ddl").display().to_string();
+    let problem = dir.join("two_arms.pdl").display().to_string();
+    let (planned, back) = (tmp("arms.plan"), tmp("arms_back.plan"));
+    let (rc, _, err) = tgac(&["plan", &dom, &problem, "-o", planned.to_str().unwrap()]);
+    assert_eq!(rc, 0, "{err}");
+    let (rc, _, err) =
+        tgac(&["convert", planned.to_str().unwrap(), "-o", back.to_str().unwrap(), "--to", "tgac"]);
+    assert_eq!(rc, 0, "{err}");
+    let (a, b) =
+        (std::fs::read_to_string(&planned).unwrap(), std::fs::read_to_string(&back).unwrap());
+    assert!(a.contains("TIMELINE Power.energy {") && a.contains("REQUIREMENT(7)"), "{a}");
+    assert_eq!(a, b);
+    let (rc, _, err) = tgac(&[
+        "solve",
+        &dom,
+        planned.to_str().unwrap(),
+        "--algorithm",
+        "zones",
+        "--error-format",
+        "json",
+    ]);
+    assert_ne!(rc, 0, "{err}");
+    assert!(err.contains("E0526"), "{err}");
+}
+
 #[test]
 fn timeout_ends_cleanly_with_its_own_message() {
     let problem = format!("{ROOT}/examples/rover/rover_1p1w.pdl");

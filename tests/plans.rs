@@ -153,6 +153,7 @@ fn goac(flex: i64, uncontrollable: bool) -> Domain {
         ],
         syncs: Vec::new(),
         par_types: Vec::new(),
+        resources: Vec::new(),
         origin: Origin::generated("GOAC"),
     }
 }
@@ -195,6 +196,7 @@ fn satellite() -> Domain {
         ],
         syncs: Vec::new(),
         par_types: Vec::new(),
+        resources: Vec::new(),
         origin: Origin::generated("satellite"),
     }
 }
@@ -313,7 +315,8 @@ fn every_code_of_plans_and_stn_is_tested() {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/plans");
     let all: String =
         plan_files(&dir).iter().map(|p| std::fs::read_to_string(p).unwrap()).collect();
-    let tested_elsewhere = ["E0314", "E0330"];
+    // E0332, E0333, W0332 (plans with resources) by tests/planner.rs
+    let tested_elsewhere = ["E0314", "E0330", "E0332", "E0333", "W0332"];
     for c in plan::CODES.iter().chain(tgac::ir::stn::CODES) {
         assert!(
             all.contains(c.code) || tested_elsewhere.contains(&c.code),

@@ -202,6 +202,8 @@ mod tests {
                 tl(true, vec![tok(0, Some(90)), tok(100, Some(100))]),
             ],
             relations: Vec::new(),
+            resources: Vec::new(),
+            resource_relations: Vec::new(),
             origin: Default::default(),
         };
         assert_eq!(flexibility(&plan), 60);

@@ -6,9 +6,13 @@
 //!   and its relations, named as written and reduced to point constraints;
 //! - [`RelationLibrary`]: the named relations, defined from the four point primitives
 //!   (the bundled ones come from `stdlib/`, users add their own the same way);
-//! - [`stn`]: the plan as a temporal network, checked by propagation.
+//! - [`stn`]: the plan as a temporal network, checked by propagation;
+//! - [`resource`]: resources and the uses synchronizations make of them.
 
+pub mod resource;
 pub mod stn;
+
+pub use resource::{Amount, ResId, Resource, ResourceKind, ResourceUse, UseKind};
 
 use crate::source::Origin;
 use serde::{Deserialize, Serialize};
@@ -76,6 +80,9 @@ pub struct Domain {
     /// The parameter types (`PAR_TYPE`), which [`Value::params`] name.
     #[serde(default)]
     pub par_types: Vec<ParType>,
+    /// The resource timelines that can bind (the others are grounded away, W0205).
+    #[serde(default)]
+    pub resources: Vec<Resource>,
     pub origin: Origin,
 }
 
@@ -168,10 +175,22 @@ pub struct SyncBody {
     /// Parameter constraints between the arguments (`?x1 = ?x2`, `?a < ?b + 2`).
     #[serde(default)]
     pub constraints: Vec<ParamConstraint>,
+    /// The body's resource tokens (`REQUIREMENT`, `PRODUCTION`, `CONSUMPTION`).
+    #[serde(default)]
+    pub uses: Vec<ResourceUse>,
+    /// The relations that name a use: token `targets.len() + 1 + j` is `uses[j]`
+    /// (see [`resource`]); [`SyncBody::relations`] never names one.
+    #[serde(default)]
+    pub use_relations: Vec<Relation>,
     pub origin: Origin,
 }
 
 impl SyncBody {
+    /// The body token index of use `j`.
+    pub fn use_token(&self, j: usize) -> usize {
+        self.targets.len() + 1 + j
+    }
+
     /// The body as far as its first `k` targets: those targets, the relations between
     /// the trigger and them, and the parameter constraints whose variables they bind.
     /// A choice of tokens for the first `k` targets that breaks the prefix breaks the
@@ -208,6 +227,8 @@ impl SyncBody {
             targets,
             relations,
             constraints,
+            uses: Vec::new(),
+            use_relations: Vec::new(),
             origin: self.origin.clone(),
         }
     }
@@ -423,6 +444,14 @@ pub struct Plan {
     pub timelines: Vec<PlanTimeline>,
     /// Relations between tokens; token indices are global ([`Plan::tokens`] order).
     pub relations: Vec<Relation>,
+    /// Resource timelines: their tokens (`REQUIREMENT(3)`, ...) may overlap, each has
+    /// a start of its own. Their global indices follow those of [`Plan::tokens`]
+    /// ([`Plan::resource_token_index`]).
+    #[serde(default)]
+    pub resources: Vec<PlanTimeline>,
+    /// Relations that name a resource token (global indices as above).
+    #[serde(default)]
+    pub resource_relations: Vec<Relation>,
     pub origin: Origin,
 }
 
@@ -473,6 +502,33 @@ impl Plan {
     /// Global index of token `k` of timeline `tl`.
     pub fn token_index(&self, tl: usize, k: usize) -> usize {
         self.timelines[..tl].iter().map(|t| t.tokens.len()).sum::<usize>() + k
+    }
+
+    /// Number of tokens of the state-variable timelines.
+    pub fn token_count(&self) -> usize {
+        self.timelines.iter().map(|t| t.tokens.len()).sum()
+    }
+
+    /// Global index of token `k` of resource timeline `r`.
+    pub fn resource_token_index(&self, r: usize, k: usize) -> usize {
+        self.token_count() + self.resources[..r].iter().map(|t| t.tokens.len()).sum::<usize>() + k
+    }
+
+    /// (resource timeline, position) of a global index past the state-variable tokens.
+    pub fn resource_token_at(&self, index: usize) -> Option<(usize, usize)> {
+        let mut index = index.checked_sub(self.token_count())?;
+        for (i, tl) in self.resources.iter().enumerate() {
+            if index < tl.tokens.len() {
+                return Some((i, index));
+            }
+            index -= tl.tokens.len();
+        }
+        None
+    }
+
+    /// The resource tokens, with their resource timeline index, in global order.
+    pub fn resource_tokens(&self) -> impl Iterator<Item = (usize, &Token)> {
+        self.resources.iter().enumerate().flat_map(|(i, tl)| tl.tokens.iter().map(move |t| (i, t)))
     }
 
     /// (timeline, position) of a global token index.

@@ -291,7 +291,12 @@ pub fn point_name(plan: &Plan, p: TokenPoint) -> String {
 
 /// "pm 5" for PLATINUm's numbered tokens, the id itself for named ones.
 pub fn token_name(plan: &Plan, token: usize) -> String {
-    let Some((tl, k)) = plan.token_at(token) else { return format!("token #{token}") };
+    let Some((tl, k)) = plan.token_at(token) else {
+        return match plan.resource_token_at(token) {
+            Some((r, k)) => plan.resources[r].tokens[k].id.clone(),
+            None => format!("token #{token}"),
+        };
+    };
     let id = &plan.timelines[tl].tokens[k].id;
     if id.chars().all(|c| c.is_ascii_digit()) {
         format!("{} {id}", plan.timelines[tl].name)

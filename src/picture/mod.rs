@@ -193,6 +193,8 @@ mod tests {
             horizon,
             timelines: vec![],
             relations: vec![],
+            resources: Vec::new(),
+            resource_relations: Vec::new(),
             origin: crate::source::Origin::generated("test"),
         }
     }
@@ -216,6 +218,8 @@ mod tests {
             horizon: 10,
             timelines: vec![],
             relations: vec![],
+            resources: Vec::new(),
+            resource_relations: Vec::new(),
             origin: crate::source::Origin::generated("test"),
         };
         let svg = gantt(&plan, &GanttOptions::default()).unwrap();

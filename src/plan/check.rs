@@ -39,6 +39,10 @@ pub fn check(plan: &Plan, domain: &Domain) -> Vec<Diagnostic> {
     if !has_errors(&diags) {
         diags.extend(consistency(plan, resolved.as_ref(), Some(domain)));
     }
+    if !has_errors(&diags) {
+        let stn = Stn::from_plan(plan, resolved.as_ref(), Some(domain));
+        diags.extend(super::resources::check_profile(plan, domain, &stn));
+    }
     diags
 }
 

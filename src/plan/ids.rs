@@ -17,14 +17,19 @@ pub fn identifier(name: &str) -> String {
     s
 }
 
-/// The unit id of every token (global order): a numeric id `N` on timeline `tl`
-/// becomes `tl_N`; an identifier is kept. Clashes get a `_2`, `_3`... suffix.
+/// The unit id of every token (global order, resource tokens last): a numeric id `N`
+/// on timeline `tl` becomes `tl_N`; an identifier is kept. Clashes get a `_2`, `_3`...
+/// suffix.
 pub fn unit_ids(plan: &Plan) -> Vec<String> {
     let mut used = HashSet::new();
     let mut out = Vec::new();
-    for (tl, t) in plan.tokens() {
+    let all = plan
+        .tokens()
+        .map(|(tl, t)| (&plan.timelines[tl].name, t))
+        .chain(plan.resource_tokens().map(|(r, t)| (&plan.resources[r].name, t)));
+    for (tl_name, t) in all {
         let base = if t.id.chars().all(|c| c.is_ascii_digit()) && !t.id.is_empty() {
-            format!("{}_{}", identifier(&plan.timelines[tl].name), t.id)
+            format!("{}_{}", identifier(tl_name), t.id)
         } else {
             identifier(&t.id)
         };

@@ -17,6 +17,7 @@ mod platinum;
 pub mod platinum_lexer;
 mod relations;
 mod resolve;
+mod resources;
 mod timelines;
 mod write_platinum;
 mod write_unit;
@@ -29,6 +30,7 @@ pub use overlap::forced_overlap;
 pub use platinum::{is_platinum, read_platinum};
 pub use relations::{ddl_name, platinum_relations};
 pub use resolve::{named_uncontrollable, names_value, names_value_of, resolve_with};
+pub use resources::check_profile;
 pub use timelines::{read_timelines, with_gaps};
 pub use write_platinum::write_platinum;
 pub use write_unit::write_unit;
@@ -238,6 +240,36 @@ pub const CODES: &[CodeInfo] = &[
                       a token outside the timeline's MEETS chain (a fact the planner unified) \
                       must hold while the chain moves on, or where two chains MEET one \
                       successor. Drop or correct one of the relations.",
+    },
+    CodeInfo {
+        code: "E0332",
+        title: "a renewable resource can be overloaded",
+        explanation: "Some tokens of a renewable resource's timeline can all hold at one instant \
+                      of an execution that the plan's temporal network allows (no constraint \
+                      orders any two of them), and their amounts together exceed the capacity. \
+                      The tokens named are a minimal critical set (without any one of them the \
+                      rest fit) and the window is where they can meet. Order two of them, or \
+                      let `tgac plan` post the precedences (docs/resources.md).",
+    },
+    CodeInfo {
+        code: "E0333",
+        title: "a consumable resource's level can leave its bounds",
+        explanation: "A consumable resource's level changes by each PRODUCTION or CONSUMPTION \
+                      token's amount at an instant of the token that the plan does not fix, so \
+                      the check takes the worst case: before a consumption, every consumption \
+                      that may come first has happened and only the productions that surely end \
+                      before it; before a production, the converse. In some execution the level \
+                      falls below its minimum or rises above its maximum there. Order a \
+                      production before the consumption (or a consumption before the production).",
+    },
+    CodeInfo {
+        code: "W0332",
+        title: "a resource's profile is not checked",
+        explanation: "The domain's synchronizations use a resource and the plan has no timeline \
+                      of it, so nothing says which tokens use it: its profile is not checked. \
+                      PLATINUm's plan text lists state variables only (its plan writer keeps \
+                      resources in a separate profile); tgac's PLAN unit, and the plans `tgac \
+                      plan` writes in it, hold resource timelines.",
     },
 ];
 

@@ -4,7 +4,7 @@
 //! holds the network and its propagation and knows nothing of this stage.
 
 use super::ResolvedPlan;
-use crate::ir::stn::{PointId, Stn, token_name};
+use crate::ir::stn::{PointId, Stn, point_name, token_name};
 use crate::ir::{Domain, Interval, Plan};
 use crate::source::Origin;
 
@@ -40,7 +40,51 @@ impl Stn {
             }
         }
         stn.add_relations(plan);
+        stn.add_resources(plan);
         stn
+    }
+
+    /// The resource tokens of `plan` (after the state variables' tokens, in global
+    /// order): a start of its own after time 0, an end within its bound and the
+    /// horizon, its duration, all requirements; then the resource relations.
+    fn add_resources(&mut self, plan: &Plan) {
+        for (r, tl) in plan.resources.iter().enumerate() {
+            for (k, tok) in tl.tokens.iter().enumerate() {
+                let g = plan.resource_token_index(r, k);
+                let name = token_name(plan, g);
+                let origin = |what: String| Origin { span: tok.origin.span, what };
+                let start = self.add_point(format!("start of {name}"));
+                let end = self.add_point(format!("end of {name}"));
+                self.add_token_points(start, end);
+                let within = Interval::new(0, Some(plan.horizon));
+                self.require(Stn::ZERO, start, within, origin(format!("start of {name}")), None);
+                self.require(Stn::ZERO, end, tok.end, origin(format!("end of {name}")), None);
+                self.require(
+                    Stn::ZERO,
+                    end,
+                    within,
+                    origin(format!("horizon {}", plan.horizon)),
+                    None,
+                );
+                self.require(
+                    start,
+                    end,
+                    tok.duration,
+                    origin(format!("duration of {name}")),
+                    Some(g),
+                );
+            }
+        }
+        for r in &plan.resource_relations {
+            for c in &r.constraints {
+                let (Some(from), Some(to)) = (self.point(c.from), self.point(c.to)) else {
+                    continue;
+                };
+                self.require(from, to, c.bounds, r.origin.clone(), None);
+                let last = self.constraints.last_mut().expect("just pushed");
+                last.names = (point_name(plan, c.from), point_name(plan, c.to));
+            }
+        }
     }
 }
 

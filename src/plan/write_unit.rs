@@ -8,6 +8,9 @@
 //!         TOKEN gap UNALLOCATED END [110, 130] DURATION [100, 110];
 //!     }
 //!     OBSERVATION CommunicationVW.communication_windows { ... }
+//!     TIMELINE TM_EnergyTrace.energy {
+//!         TOKEN r0 REQUIREMENT(3) END [10, 20] DURATION [0, 20];
+//!     }
 //!     go1 BEFORE [0, +INF] tp1;
 //!     at0 STARTS-AT [0, 0];
 //! }
@@ -36,7 +39,14 @@ pub fn write_unit(plan: &Plan) -> String {
         }
         out.push_str("    }\n");
     }
-    for r in &plan.relations {
+    for (i, tl) in plan.resources.iter().enumerate() {
+        writeln!(out, "    TIMELINE {} {{", tl.name).unwrap();
+        for (k, t) in tl.tokens.iter().enumerate() {
+            writeln!(out, "        {}", token(t, &ids[plan.resource_token_index(i, k)])).unwrap();
+        }
+        out.push_str("    }\n");
+    }
+    for r in plan.relations.iter().chain(&plan.resource_relations) {
         for line in relation(r, &ids) {
             writeln!(out, "    {line}").unwrap();
         }

@@ -657,5 +657,9 @@ fn describe(m: &Model, node: &Node, flaw: Flaw) -> (String, Option<usize>) {
             let t = *node.seqs[sv].last().expect("non-empty");
             (format!("{} cannot be extended to the horizon", sv_name(sv)), node.toks[t].goal)
         }
+        Flaw::Resource(r) => {
+            let res = m.domain.resources[r].qualified_name();
+            (format!("the uses of the resource {res} cannot be ordered within its bounds"), None)
+        }
     }
 }

@@ -202,6 +202,22 @@ impl Model {
                 let ranges = self.params[target.sv][target.value].clone();
                 b.token(&decl.value, &ranges, &mut self.warnings);
             }
+            // then the uses of resources, numbered after the targets (`ir::resource`)
+            let uses =
+                rule.body.iter().filter_map(|st| match st {
+                    Statement::Token(t)
+                        if self.domain.resources.iter().any(|r| {
+                            r.named(&format!("{}.{}", t.component.text, t.timeline.text))
+                        }) =>
+                    {
+                        Some(t)
+                    }
+                    _ => None,
+                });
+            let amount = ParRange { lo: 0, hi: i64::MAX / 4, symbols: None };
+            for decl in uses.take(body.uses.len()) {
+                b.token(&decl.value, std::slice::from_ref(&amount), &mut self.warnings);
+            }
             for st in &rule.body {
                 if let Statement::Constraint(c) = st {
                     b.constraint(c, &mut self.warnings);
@@ -225,7 +241,11 @@ impl Model {
                             format!("`{}` is a use of the resource {name}, which is not planned", t.id.text),
                         )
                         .at(t.span, "a fact or goal on a resource")
-                        .note("the grounding dropped the resource because no synchronization can overload it (W0205); a problem's own requirements could, and the planner has no resource profile"),
+                        .note(if self.domain.resources.iter().any(|r| r.named(&name)) {
+                            "the planner schedules the uses of resources that synchronizations make, not a problem's own"
+                        } else {
+                            "the grounding dropped the resource because no synchronization can overload it (W0205); a problem's own requirements could, and the planner has no resource profile"
+                        }),
                     );
                 }
                 continue;

@@ -2,10 +2,12 @@
 //! order with their tokens in time order, end bounds as propagated, durations as the
 //! domain gives them (nature's bounds are never squeezed), ground parameters, and
 //! every relation the planner relied on (transitions as `MEETS`, synchronizations
-//! as the relations of their bodies, the problem's relations).
+//! as the relations of their bodies, the problem's relations), and one resource
+//! timeline per resource used, with the relations that tie its tokens to the others
+//! and the precedences the resource's flaws posted (`BEFORE [0, +INF]`).
 
 use super::model::Model;
-use super::search::Node;
+use super::search::{Node, USE_BASE};
 use crate::ir::{self, Interval, TokenPoint};
 use crate::source::Origin;
 
@@ -86,14 +88,85 @@ pub fn write(
         .filter_map(|r| remap(r, &index))
         .filter(|r| r.target != Some(r.reference))
         .collect();
+    let (resources, resource_relations) =
+        resource_timelines(m, node, &params, next, &index, &mut used_ids);
     ir::Plan {
         name: name.to_string(),
         domain: m.domain.name.clone(),
         horizon: m.horizon,
         timelines,
         relations,
+        resources,
+        resource_relations,
         origin: Origin::new(Default::default(), "plan made by tgac plan"),
     }
+}
+
+/// The resource timelines of `node` (their tokens numbered from `first`), and the
+/// relations that name their tokens (`index`: the plan index of each token of `toks`).
+fn resource_timelines(
+    m: &Model,
+    node: &Node,
+    params: &super::params::Params,
+    first: usize,
+    index: &[usize],
+    used: &mut std::collections::HashSet<String>,
+) -> (Vec<ir::PlanTimeline>, Vec<ir::Relation>) {
+    let mut of_use = vec![usize::MAX; node.uses.len()];
+    let mut next = first;
+    let mut timelines = Vec::new();
+    for (r, res) in m.domain.resources.iter().enumerate() {
+        let mut tokens = Vec::new();
+        for (j, u) in node.uses.iter().enumerate().filter(|(_, u)| u.resource == r) {
+            of_use[j] = next;
+            next += 1;
+            let amount = params.value(u.amount).unwrap_or(params.range(u.amount).1);
+            let (s, e) = (node.stn.bounds(u.start), node.stn.bounds(u.end));
+            let longest = e.ub.map(|eu| eu - s.lb);
+            tokens.push(ir::Token {
+                id: fresh_use_id(j, used),
+                value: u.kind.name().to_string(),
+                params: vec![amount.to_string()],
+                end: e,
+                duration: Interval::new(0, longest),
+                controllable: None,
+                unallocated: false,
+                joined: false,
+                origin: Origin::new(Default::default(), "resource token"),
+            });
+        }
+        if !tokens.is_empty() {
+            timelines.push(ir::PlanTimeline {
+                name: res.qualified_name(),
+                external: false,
+                tokens,
+                origin: Origin::new(Default::default(), "planned resource timeline"),
+            });
+        }
+    }
+    let map: Vec<usize> = index.to_vec();
+    let at = |i: usize| {
+        if i >= USE_BASE { of_use.get(i - USE_BASE).copied() } else { map.get(i).copied() }
+            .filter(|&x| x != usize::MAX)
+    };
+    let mut relations: Vec<ir::Relation> =
+        node.use_relations.iter().filter_map(|r| remap_with(r, &at)).collect();
+    for &(a, b) in &node.precedences {
+        let (a, b) = (of_use[a], of_use[b]);
+        relations.push(ir::Relation {
+            name: "BEFORE".into(),
+            reference: a,
+            target: Some(b),
+            bounds: vec![Interval::ANY_NONNEG],
+            constraints: vec![ir::PointConstraint {
+                from: TokenPoint::End(a),
+                to: TokenPoint::Start(b),
+                bounds: Interval::ANY_NONNEG,
+            }],
+            origin: Origin::new(Default::default(), "precedence of a resource's uses"),
+        });
+    }
+    (timelines, relations)
 }
 
 /// The first token of a timeline starts at 0: its duration is its end. Written so
@@ -123,6 +196,17 @@ fn observed_duration(m: &Model, node: &Node, t: usize, e: usize) -> Interval {
         .unwrap_or_else(|| intersect(value, m.elements[e].duration))
 }
 
+fn fresh_use_id(j: usize, used: &mut std::collections::HashSet<String>) -> String {
+    let mut k = j;
+    loop {
+        let id = format!("r{k}");
+        if used.insert(id.clone()) {
+            return id;
+        }
+        k += 1000;
+    }
+}
+
 fn fresh_id(t: usize, used: &mut std::collections::HashSet<String>) -> String {
     let mut k = t;
     loop {
@@ -144,7 +228,10 @@ fn intersect(a: Interval, b: Interval) -> Interval {
 }
 
 fn remap(r: &ir::Relation, index: &[usize]) -> Option<ir::Relation> {
-    let map = |i: usize| index.get(i).copied().filter(|&x| x != usize::MAX);
+    remap_with(r, &|i: usize| index.get(i).copied().filter(|&x| x != usize::MAX))
+}
+
+fn remap_with(r: &ir::Relation, map: &dyn Fn(usize) -> Option<usize>) -> Option<ir::Relation> {
     let mut r = r.clone();
     r.reference = map(r.reference)?;
     r.target = match r.target {

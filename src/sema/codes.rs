@@ -154,8 +154,8 @@ pub const CODES: &[CodeInfo] = &[
     ),
     c(
         "E0228",
-        "resources cannot be lowered",
-        "Resource components (RenewableResource, ConsumableResource) are accepted by `tgac check` but cannot be translated into timed game automata.",
+        "a use of a resource that is not planned",
+        "Resources are grounded as resource timelines whose tokens the synchronizations of state variables make (REQUIREMENT, PRODUCTION, CONSUMPTION: docs/resources.md). Not supported: a synchronization triggered on a resource's own token, and a problem's fact or goal on a resource (the planner schedules the uses synchronizations make, not a problem's own).",
     ),
     c(
         "E0230",

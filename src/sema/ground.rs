@@ -1,6 +1,8 @@
 //! Grounding: a resolved domain becomes the [`ir::Domain`] — one state variable
 //! per timeline of a component, values with durations, successors and
-//! controllability, synchronizations with relations expanded into point constraints.
+//! controllability, synchronizations with relations expanded into point constraints;
+//! one resource per timeline of a resource component that can bind, and the uses the
+//! bodies make of them (`ir::resource`).
 
 use super::hir::{DomainHir, TimelineRef};
 use crate::diagnostic::Diagnostic;
@@ -12,6 +14,8 @@ pub fn lower_domain(hir: &DomainHir) -> (Option<ir::Domain>, Vec<Diagnostic>) {
     let mut svs = Vec::new();
     let mut index: Vec<(TimelineRef, usize)> = Vec::new();
     let mut dropped = Vec::new();
+    let mut resources = Vec::new();
+    let mut res_index: Vec<(TimelineRef, usize)> = Vec::new();
     for (c, comp) in hir.components.iter().enumerate() {
         let ty = &hir.comp_types[comp.type_id];
         if ty.kind.is_resource() && super::unbound_resources::never_binds(hir, c) {
@@ -19,15 +23,17 @@ pub fn lower_domain(hir: &DomainHir) -> (Option<ir::Domain>, Vec<Diagnostic>) {
             dropped.push(c);
             continue;
         }
-        if ty.kind.is_resource() {
-            diags.push(
-                Diagnostic::error(
-                    "E0228",
-                    format!("resource component `{}` cannot be lowered", comp.name),
-                )
-                .at(comp.span, "resources are checked but not translated to automata")
-                .help("tgac lowers state variables only; model the resource as a state variable"),
-            );
+        if let Some(kind) = resource_kind(ty.kind) {
+            for (t, tl) in comp.timelines.iter().enumerate() {
+                res_index.push((TimelineRef { component: c, timeline: t }, resources.len()));
+                resources.push(ir::Resource {
+                    component: comp.name.clone(),
+                    timeline: tl.name.clone(),
+                    type_name: ty.name.clone(),
+                    kind,
+                    origin: Origin::new(tl.span, format!("resource {}.{}", comp.name, tl.name)),
+                });
+            }
             continue;
         }
         for t in 0..comp.timelines.len() {
@@ -36,14 +42,27 @@ pub fn lower_domain(hir: &DomainHir) -> (Option<ir::Domain>, Vec<Diagnostic>) {
         }
     }
     let sv_of = |tl: TimelineRef| index.iter().find(|(r, _)| *r == tl).map(|(_, i)| *i);
+    let res_of = |tl: TimelineRef| res_index.iter().find(|(r, _)| *r == tl).map(|(_, i)| *i);
     let mut syncs = Vec::new();
     for s in &hir.syncs {
-        let (Some(sv), Some(value)) = (sv_of(s.timeline), s.value) else { continue };
+        let (Some(sv), Some(value)) = (sv_of(s.timeline), s.value) else {
+            if res_of(s.timeline).is_some() {
+                diags.push(
+                    Diagnostic::error(
+                        "E0228",
+                        format!("a synchronization on the resource {}", hir.qualified(s.timeline)),
+                    )
+                    .at(s.span, "triggered by a resource's token")
+                    .help("tgac plans resources used by state variables' synchronizations; a synchronization triggered on a resource is not supported"),
+                );
+            }
+            continue;
+        };
         let bodies = s
             .bodies
             .iter()
             .map(|b| super::unbound_resources::without(b, &dropped))
-            .filter_map(|b| body(hir, &hir.library, &b, &sv_of, &mut diags))
+            .filter_map(|b| body(hir, &b, &sv_of, &res_of, &mut diags))
             .collect();
         let origin =
             Origin::new(s.span, format!("synchronization of {}", hir.qualified(s.timeline)));
@@ -59,9 +78,21 @@ pub fn lower_domain(hir: &DomainHir) -> (Option<ir::Domain>, Vec<Diagnostic>) {
         state_vars: svs,
         syncs,
         par_types: hir.par_types.iter().map(par_type).collect(),
+        resources,
         origin: Origin::new(hir.span, format!("domain {}", hir.name)),
     };
     (Some(domain), diags)
+}
+
+pub(super) fn resource_kind(kind: super::hir::CompKind) -> Option<ir::ResourceKind> {
+    use super::hir::CompKind;
+    match kind {
+        CompKind::Renewable { capacity } => Some(ir::ResourceKind::Renewable { capacity }),
+        CompKind::Consumable { limits: [min, max, initial] } => {
+            Some(ir::ResourceKind::Consumable { min, max, initial })
+        }
+        _ => None,
+    }
 }
 
 fn par_type(p: &super::hir::ParTypeH) -> ir::ParType {
@@ -109,42 +140,80 @@ fn state_var(hir: &DomainHir, c: usize, t: usize) -> ir::StateVar {
 
 fn body(
     hir: &DomainHir,
-    lib: &RelationLibrary,
     b: &super::hir::BodyH,
     sv_of: &dyn Fn(TimelineRef) -> Option<usize>,
+    res_of: &dyn Fn(TimelineRef) -> Option<usize>,
     diags: &mut Vec<Diagnostic>,
 ) -> Option<ir::SyncBody> {
     let mut targets = Vec::new();
-    for t in &b.targets {
-        let (Some(sv), Some(value)) = (sv_of(t.timeline), t.value) else {
-            diags.push(
-                Diagnostic::error(
-                    "E0228",
-                    format!("token `{}` uses a resource; resources cannot be lowered", t.var),
-                )
-                .at(t.span, "resource use"),
-            );
-            return None;
-        };
-        let origin = Origin::new(
-            t.span,
-            format!("token variable {} on {}", t.var, hir.qualified(t.timeline)),
-        );
-        targets.push(ir::SyncTarget {
-            var: t.var.clone(),
-            sv,
-            value,
-            flag: t.flag,
-            args: t.args.clone(),
-            origin,
-        });
+    let mut uses = Vec::new();
+    // the body's token k (0 = trigger) in the IR's numbering: targets, then uses
+    let mut renumber = vec![0usize; b.targets.len() + 1];
+    let mut use_of = Vec::new();
+    for (k, t) in b.targets.iter().enumerate() {
+        let what = format!("token variable {} on {}", t.var, hir.qualified(t.timeline));
+        let origin = Origin::new(t.span, what);
+        match (sv_of(t.timeline), t.value, res_of(t.timeline), t.use_kind, t.args.first()) {
+            (Some(sv), Some(value), ..) => {
+                renumber[k + 1] = targets.len() + 1;
+                targets.push(ir::SyncTarget {
+                    var: t.var.clone(),
+                    sv,
+                    value,
+                    flag: t.flag,
+                    args: t.args.clone(),
+                    origin,
+                });
+            }
+            (_, _, Some(resource), Some(kind), Some(amount)) => {
+                use_of.push(k + 1);
+                uses.push(ir::ResourceUse {
+                    var: t.var.clone(),
+                    resource,
+                    kind,
+                    amount: match amount {
+                        ir::ParamArg::Const(c) => ir::Amount::Const(c.parse().unwrap_or(0)),
+                        ir::ParamArg::Var { name, binding } => ir::Amount::Var {
+                            name: name.clone(),
+                            binding: binding.as_ref().and_then(|b| b.parse().ok()),
+                        },
+                    },
+                    origin,
+                });
+            }
+            _ => {
+                diags.push(
+                    Diagnostic::error("E0228", format!("token `{}` cannot be grounded", t.var))
+                        .at(t.span, "not a value of a state variable nor a use of a resource"),
+                );
+                return None;
+            }
+        }
     }
-    let relations = b.relations.iter().filter_map(|r| expand(lib, r)).collect();
+    for (j, &k) in use_of.iter().enumerate() {
+        renumber[k] = targets.len() + 1 + j;
+    }
+    let mut relations = Vec::new();
+    let mut use_relations = Vec::new();
+    for r in &b.relations {
+        let mut r = r.clone();
+        r.from = renumber[r.from];
+        r.to = r.to.map(|t| renumber[t]);
+        let Some(x) = expand(&hir.library, &r) else { continue };
+        let on_use = |i: usize| i > targets.len();
+        if on_use(x.reference) || x.target.is_some_and(on_use) {
+            use_relations.push(x);
+        } else {
+            relations.push(x);
+        }
+    }
     Some(ir::SyncBody {
         trigger_args: b.trigger_args.clone(),
         targets,
         relations,
         constraints: b.constraints.clone(),
+        uses,
+        use_relations,
         origin: Origin::new(b.span, "synchronization body"),
     })
 }

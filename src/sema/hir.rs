@@ -157,6 +157,8 @@ pub struct TargetH {
     pub timeline: TimelineRef,
     /// `None` for resource pseudo-values (`REQUIREMENT`, `PRODUCTION`, `CONSUMPTION`).
     pub value: Option<usize>,
+    /// The pseudo-value of a resource use.
+    pub use_kind: Option<crate::ir::UseKind>,
     pub flag: Option<char>,
     /// The value's arguments as written.
     pub args: Vec<crate::ir::ParamArg>,

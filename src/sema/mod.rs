@@ -13,6 +13,7 @@ pub mod hir;
 mod lint;
 mod params;
 mod plan;
+mod plan_resources;
 mod problem;
 mod relations;
 mod resolve;

@@ -1,6 +1,9 @@
 //! tgac's own PLAN unit → [`ir::Plan`]: timelines of tokens with end and
-//! duration bounds, observed timelines, relations between named tokens expanded
-//! into point constraints over global token indices.
+//! duration bounds, observed timelines, resource timelines (a `TIMELINE` of a
+//! resource, or whose tokens are all `REQUIREMENT`, `PRODUCTION` or `CONSUMPTION`:
+//! [`ir::Plan::resources`]), relations between named tokens expanded into point
+//! constraints over global token indices (those naming a resource token in
+//! [`ir::Plan::resource_relations`]).
 
 use super::bounds;
 use super::hir::{DomainHir, RelationH, TimelineRef};
@@ -23,21 +26,34 @@ pub fn lower_plan(
     let mut diags = Vec::new();
     let horizon = horizon(plan, domain, &mut diags);
     let mut names = Names::new("token");
-    let mut ids: Vec<String> = Vec::new();
     let mut timelines = Vec::new();
+    let mut resources = Vec::new();
     for item in &plan.items {
         if let PlanItem::Timeline(t) = item {
-            let tl = timeline(t, domain, &mut names, &mut diags);
-            ids.extend(tl.tokens.iter().map(|k| k.id.clone()));
-            timelines.push(tl);
+            if super::plan_resources::is_resource(t, domain) {
+                let kind = domain.and_then(|d| {
+                    let r = resolve_timeline(d, t, &mut diags)?;
+                    Some((d.type_of(r).kind, d.type_of(r).name.clone()))
+                });
+                resources.push(super::plan_resources::timeline(t, kind, &mut names, &mut diags));
+            } else {
+                timelines.push(timeline(t, domain, &mut names, &mut diags));
+            }
         }
     }
-    let relations = plan
+    let ids: Vec<String> = timelines
+        .iter()
+        .chain(&resources)
+        .flat_map(|tl| &tl.tokens)
+        .map(|k| k.id.clone())
+        .collect();
+    let n_tokens: usize = timelines.iter().map(|t| t.tokens.len()).sum();
+    let (resource_relations, relations): (Vec<_>, Vec<_>) = plan
         .items
         .iter()
         .filter_map(|i| if let PlanItem::Relation(u) = i { Some(u) } else { None })
         .filter_map(|u| relation(library, u, &ids, &mut diags))
-        .collect();
+        .partition(|r| r.reference >= n_tokens || r.target.is_some_and(|t| t >= n_tokens));
     if crate::diagnostic::has_errors(&diags) {
         return (None, diags);
     }
@@ -48,6 +64,8 @@ pub fn lower_plan(
         horizon: horizon.unwrap_or(0),
         timelines,
         relations,
+        resources,
+        resource_relations,
         origin,
     };
     (Some(plan), diags)

@@ -183,7 +183,17 @@ fn token(
         Some(v)
     };
     let args = params::ir_args(&t.value);
-    Some(TargetH { var: t.id.text.clone(), timeline: tl, value, flag, args, span: t.span })
+    let use_kind =
+        if value.is_none() { crate::ir::UseKind::from_name(&t.value.name.text) } else { None };
+    Some(TargetH {
+        var: t.id.text.clone(),
+        timeline: tl,
+        value,
+        use_kind,
+        flag,
+        args,
+        span: t.span,
+    })
 }
 
 /// `REQUIREMENT(?a)` on a renewable resource, `PRODUCTION(?a)` / `CONSUMPTION(?a)` on a consumable one.

@@ -445,6 +445,15 @@ pub const CODES: &[CodeInfo] = &[
                       its value follow.",
     },
     CodeInfo {
+        code: "E0526",
+        title: "resources are not modelled in the automata",
+        explanation: "The paper encoding has no resource observer yet: a plan with resource \
+                      timelines, or over a domain whose synchronizations use a resource, is not \
+                      lowered to automata (its precedences between resource tokens would be \
+                      lost). Such a plan is checked for its resource profile (E0332, E0333) and \
+                      decided on its temporal network by the STNU path when it is an STNU.",
+    },
+    CodeInfo {
         code: "E0513",
         title: "unknown output format",
         explanation: "`--emit` takes a comma-separated list of xml, q, xta, dot and json.",

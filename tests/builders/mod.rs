@@ -150,6 +150,7 @@ pub fn stnu_domain() -> Domain {
         ],
         syncs: Vec::new(),
         par_types: Vec::new(),
+        resources: Vec::new(),
         origin: o("Stnu"),
     }
 }
@@ -180,6 +181,8 @@ pub fn stnu_plan(name: &str, b_ub: i64) -> Plan {
             ),
         ],
         relations: Vec::new(),
+        resources: Vec::new(),
+        resource_relations: Vec::new(),
         origin: o(name),
     };
     p.relations.push(end_end(&p, "b", "c", 0, Some(1)));
@@ -196,6 +199,8 @@ fn plan_of(name: &str, horizon: i64, timelines: Vec<PlanTimeline>) -> Plan {
         horizon,
         timelines,
         relations: Vec::new(),
+        resources: Vec::new(),
+        resource_relations: Vec::new(),
         origin: o(name),
     }
 }

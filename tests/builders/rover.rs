@@ -80,6 +80,8 @@ pub fn rover_domain() -> Domain {
             Some(1),
             vec![pc(Start(1), Start(0), iv(0, None)), pc(End(0), End(1), iv(0, None))],
         )],
+        uses: Vec::new(),
+        use_relations: Vec::new(),
         origin: o("body"),
     };
     let both = |a: (usize, usize), b: (usize, usize)| SyncBody {
@@ -117,6 +119,8 @@ pub fn rover_domain() -> Domain {
                 vec![pc(Start(2), Start(0), iv(0, None)), pc(End(0), End(2), iv(0, None))],
             ),
         ],
+        uses: Vec::new(),
+        use_relations: Vec::new(),
         origin: o("body"),
     };
     let mut comm = both((0, 0), (4, 1));
@@ -141,6 +145,7 @@ pub fn rover_domain() -> Domain {
         state_vars,
         syncs,
         par_types: Vec::new(),
+        resources: Vec::new(),
         origin: o("Rover"),
     }
 }
@@ -262,6 +267,8 @@ pub fn rover_plan(n: usize, w: usize) -> Plan {
             timeline("CommunicationVW.communication_windows", true, vis),
         ],
         relations: Vec::new(),
+        resources: Vec::new(),
+        resource_relations: Vec::new(),
         origin: o("rover"),
     };
     let mut rels = vec![during(&plan, "go1", "pt0"), during(&plan, "go2", "ptb")];

@@ -1,4 +1,4 @@
-// One body with two requirements that hold together (6 + 6 > 10): E0228 too.
+// One body with two requirements that hold together (6 + 6 > 10): not grounded away (no W0205).
 DOMAIN MayBindTogether {
     TEMPORAL_MODULE temporal_module = [0, 100], 100;
     COMP_TYPE RenewableResource Energy (10)
@@ -7,10 +7,10 @@ DOMAIN MayBindTogether {
         VALUE Weld() [5, 10] MEETS { Idle(); }
     }
     COMPONENT Arm {FLEXIBLE arm(functional)} : ArmType;
-    COMPONENT Power {ESTA_LIGHT energy()} : Energy; // error: E0228
+    COMPONENT Power {ESTA_LIGHT energy()} : Energy;
     SYNCHRONIZE Arm.arm {
         VALUE Weld() {
-            r <!> Power.energy.REQUIREMENT(?a = 6); // error: E0228
+            r <!> Power.energy.REQUIREMENT(?a = 6);
             s <!> Power.energy.REQUIREMENT(?b = 6);
             EQUALS r;
             EQUALS s;

@@ -1,5 +1,5 @@
 // Requirements of two timelines may overlap (7 + 7 > 10): the resource is not grounded
-// away, and the grounding stops at E0228.
+// away (no W0205); it is grounded as a resource timeline, which the planner schedules.
 DOMAIN MayBind {
     TEMPORAL_MODULE temporal_module = [0, 100], 100;
     COMP_TYPE RenewableResource Energy (10)
@@ -9,16 +9,16 @@ DOMAIN MayBind {
     }
     COMPONENT Left {FLEXIBLE arm(functional)} : ArmType;
     COMPONENT Right {FLEXIBLE arm(functional)} : ArmType;
-    COMPONENT Power {ESTA_LIGHT energy()} : Energy; // error: E0228
+    COMPONENT Power {ESTA_LIGHT energy()} : Energy;
     SYNCHRONIZE Left.arm {
         VALUE Weld() {
-            r <!> Power.energy.REQUIREMENT(?a = 7); // error: E0228
+            r <!> Power.energy.REQUIREMENT(?a = 7);
             EQUALS r;
         }
     }
     SYNCHRONIZE Right.arm {
         VALUE Weld() {
-            r <!> Power.energy.REQUIREMENT(?a = 7); // error: E0228
+            r <!> Power.energy.REQUIREMENT(?a = 7);
             EQUALS r;
         }
     }

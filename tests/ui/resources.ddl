@@ -1,4 +1,5 @@
-// Resources are checked; lowering rejects them.
+// Resources are checked and grounded as resource timelines; a synchronization triggered
+// on a resource's own token is not supported (E0228).
 DOMAIN Res {
     TEMPORAL_MODULE temporal_module = [0, 100], 100;
     PAR_TYPE NumericParameterType n = [0, 10];
@@ -10,12 +11,12 @@ DOMAIN Res {
         VALUE Rest() [1, +INF] MEETS { Work(?y); }
     }
     COMPONENT c {FLEXIBLE t()} : T;
-    COMPONENT bat {ESTA_LIGHT level()} : Battery; // error: E0228
-    COMPONENT fuel {ESTA_LIGHT_MAX_CONSUMPTION tank()} : Fuel; // error: E0228
-    COMPONENT water {ESTA_LIGHT_MAX_CONSUMPTION tank()} : Water; // error: E0228
+    COMPONENT bat {ESTA_LIGHT level()} : Battery;
+    COMPONENT fuel {ESTA_LIGHT_MAX_CONSUMPTION tank()} : Fuel;
+    COMPONENT water {ESTA_LIGHT_MAX_CONSUMPTION tank()} : Water;
     SYNCHRONIZE c.t {
         VALUE Work(?x) {
-            r <!> bat.level.REQUIREMENT(?a); // error: E0228
+            r <!> bat.level.REQUIREMENT(?a);
             f <!> fuel.tank.CONSUMPTION(?b);
             p <!> fuel.tank.PRODUCTION(?c);
             EQUALS r;
@@ -26,7 +27,7 @@ DOMAIN Res {
         }
     }
     SYNCHRONIZE fuel.tank {
-        VALUE PRODUCTION(?amount) {
+        VALUE PRODUCTION(?amount) { // error: E0228
             w <!> c.t.Rest();
             EQUALS w;
             ?amount = 10;

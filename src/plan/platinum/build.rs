@@ -16,6 +16,8 @@ pub(super) fn build(raw: RawFile, lib: &ir::RelationLibrary, diags: &mut Vec<Dia
         horizon: raw.horizon,
         timelines: Vec::new(),
         relations: Vec::new(),
+        resources: Vec::new(),
+        resource_relations: Vec::new(),
         origin: Origin::new(raw.horizon_span, "PLATINUm plan"),
     };
     for tl in raw.timelines {

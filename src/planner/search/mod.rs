@@ -13,10 +13,11 @@
 
 mod node;
 mod resolvers;
+mod resources;
 
 use crate::planner::model::Model;
 
-pub use node::{Choice, Fail, Flaw, FlawOrder, MAX_PATH, Node, SyncWork, Tok};
+pub use node::{Choice, Fail, Flaw, FlawOrder, MAX_PATH, Node, SyncWork, Tok, USE_BASE, UseTok};
 
 impl Node {
     /// The first flaw, in the order of the module's documentation: the pending
@@ -33,6 +34,9 @@ impl Node {
         let live = |t: &&Tok| t.alias.is_none();
         if let Some((i, _)) = self.toks.iter().enumerate().find(|(_, t)| live(t) && !t.placed) {
             return Some(Flaw::Schedule(i));
+        }
+        if let Some(r) = self.resource_flaw() {
+            return Some(Flaw::Resource(r));
         }
         if self.order == FlawOrder::SyncsFirst
             && let Some((i, _)) =
@@ -82,6 +86,7 @@ impl Node {
                 (0..m.syncs[tok.sv][tok.value].len()).map(|b| Choice::Body(t, b)).collect()
             }
             Flaw::Schedule(t) => self.schedule_choices(m, t),
+            Flaw::Resource(r) => self.resource_choices(r),
             Flaw::Head(sv) => {
                 let first = &self.toks[self.seqs[sv][0]];
                 let mut c = vec![Choice::HeadZero(sv)];

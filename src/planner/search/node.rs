@@ -2,7 +2,7 @@
 //! networks and parameter store, the flaws and resolvers named on it, and the
 //! operations that add tokens, relations, transitions and places to it.
 
-use crate::ir::{Interval, Relation, SvId, TokenPoint, ValueId};
+use crate::ir::{Interval, Relation, ResId, ResourceKind, SvId, TokenPoint, UseKind, ValueId};
 use crate::planner::model::{Model, PCons, PTerm, Scope};
 use crate::planner::params::{Conflict, Params, Var};
 use crate::planner::stn::{Inconsistent, Point, Stn};
@@ -30,6 +30,22 @@ pub struct Tok {
     /// Merged with another token (a goal resolved by unification).
     pub alias: Option<usize>,
 }
+
+/// A resource token of a partial plan (`search::resources`): a synchronization's use
+/// of a resource, with its own start and end.
+#[derive(Clone, Debug)]
+pub struct UseTok {
+    pub resource: ResId,
+    pub kind: UseKind,
+    pub amount: Var,
+    pub start: Point,
+    pub end: Point,
+    /// The token whose synchronization made it.
+    pub trigger: usize,
+}
+
+/// Token `USE_BASE + j` of [`Node::use_relations`] is `uses[j]`.
+pub const USE_BASE: usize = 1 << 40;
 
 /// A synchronization body being instantiated.
 #[derive(Clone, Debug)]
@@ -65,6 +81,14 @@ pub struct Node {
     pub zero: Point,
     /// The order of the flaws after binding and scheduling.
     pub order: FlawOrder,
+    /// The domain's resources (`search::resources`).
+    pub resources: std::rc::Rc<[ResourceKind]>,
+    /// Resource tokens, and the relations that name them (indices: tokens of `toks`,
+    /// uses from [`USE_BASE`]).
+    pub uses: Vector<UseTok>,
+    pub use_relations: Vector<Rc<Relation>>,
+    /// Precedences posted between uses (`a` ends before `b` starts).
+    pub precedences: Vector<(usize, usize)>,
 }
 
 /// The order in which pending synchronizations and timeline gaps are taken.
@@ -92,6 +116,8 @@ pub enum Flaw {
     Head(SvId),
     Gap(SvId, usize),
     Tail(SvId),
+    /// A resource whose uses may exceed it (`search::resources`).
+    Resource(ResId),
 }
 
 /// A resolver of a flaw.
@@ -107,6 +133,8 @@ pub enum Choice {
     Connect(SvId, usize, Vec<ValueId>),
     TailHorizon(SvId),
     TailPath(SvId, Vec<ValueId>),
+    /// Use `a` ends before use `b` starts.
+    Precede(usize, usize),
 }
 
 impl Choice {
@@ -146,10 +174,14 @@ impl Node {
             work: None,
             zero,
             order: FlawOrder::default(),
+            resources: m.domain.resources.iter().map(|r| r.kind).collect(),
+            uses: Vector::new(),
+            use_relations: Vector::new(),
+            precedences: Vector::new(),
         }
     }
 
-    fn add_point(&mut self) -> Point {
+    pub(super) fn add_point(&mut self) -> Point {
         for x in &mut self.extremes {
             x.add_point();
         }

@@ -68,6 +68,7 @@ impl Node {
                 self.bind(m, *k, o)
             }
             Choice::Unify(t, o) => self.unify(*t, *o),
+            Choice::Precede(a, b) => self.precede(*a, *b),
             Choice::Place(t, pos) => self.place(m, *t, *pos),
             Choice::HeadZero(sv) => {
                 let first = self.seqs[*sv][0];
@@ -212,6 +213,6 @@ impl Node {
                 self.relate(r, &map)?;
             }
         }
-        Ok(())
+        self.add_uses(m, &w, &map)
     }
 }

@@ -33,6 +33,9 @@ pub fn lower(
     plan: &Plan,
     opts: &Options,
 ) -> (Option<Network>, Vec<Diagnostic>) {
+    if let Some(d) = resources_refused(domain, plan) {
+        return (None, vec![d]);
+    }
     let gapped;
     let plan = if plan.tokens().all(|(_, t)| t.joined) {
         plan
@@ -45,4 +48,20 @@ pub fn lower(
         (Encoding::Paper, None) => paper::lower_alone(plan, opts),
         (Encoding::Plan2tiga, d) => plan2tiga::lower(d, plan, opts),
     }
+}
+
+/// E0526: the automata have no resources yet (docs/resources.md); a plan with resource
+/// timelines, or over a domain whose synchronizations use a resource, is decided by the
+/// STNU path (`stnu::recognise`, whose network holds the resource tokens and their
+/// precedences) after `plan::check_profile`.
+fn resources_refused(domain: Option<&Domain>, plan: &Plan) -> Option<Diagnostic> {
+    let used = domain.and_then(|d| {
+        let r = d.syncs.iter().flat_map(|s| &s.bodies).flat_map(|b| &b.uses).next()?;
+        Some(d.resources[r.resource].qualified_name())
+    });
+    let name = plan.resources.first().map(|t| t.name.clone()).or(used)?;
+    Some(
+        Diagnostic::error("E0526", format!("the resource {name} is not modelled in the automata"))
+            .note("a plan with resources is decided on its temporal network: `tgac solve` (auto, or `--algorithm stnu`) when the plan is an STNU (docs/resources.md)"),
+    )
 }

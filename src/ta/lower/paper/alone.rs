@@ -89,6 +89,7 @@ pub fn domain_of_plan(plan: &Plan, opts: &Options) -> (Domain, Resolution, Vec<D
         state_vars,
         syncs: Vec::new(),
         par_types: Vec::new(),
+        resources: Vec::new(),
         origin: plan.origin.clone(),
     };
     (domain, res, diags)
