@@ -128,9 +128,11 @@ fn resource_profiles_are_checked() {
 }
 
 /// A plan with a resource timeline, as `tgac plan` writes it, reads back and writes the
-/// same text; the zones refuse it (E0526) while the STNU path decides it.
+/// same text; the zone solver finds the planner's ordered plan controllable (its
+/// precedence moved onto the welds), refuses the unordered one (E0332) and a plan with
+/// no resource timeline (E0526); PLATINUm's text keeps the precedence between the welds.
 #[test]
-fn a_plan_with_resources_round_trips_and_stays_on_the_stnu_path() {
+fn a_plan_with_resources_round_trips_and_the_zones_agree() {
     let dir = Path::new(ROOT).join("tests/planner");
     let dom = dir.join("two_arms.ddl").display().to_string();
     let problem = dir.join("two_arms.pdl").display().to_string();
@@ -144,17 +146,24 @@ fn a_plan_with_resources_round_trips_and_stays_on_the_stnu_path() {
         (std::fs::read_to_string(&planned).unwrap(), std::fs::read_to_string(&back).unwrap());
     assert!(a.contains("TIMELINE Power.energy {") && a.contains("REQUIREMENT(7)"), "{a}");
     assert_eq!(a, b);
-    let (rc, _, err) = tgac(&[
-        "solve",
-        &dom,
-        planned.to_str().unwrap(),
-        "--algorithm",
-        "zones",
-        "--error-format",
-        "json",
-    ]);
-    assert_ne!(rc, 0, "{err}");
-    assert!(err.contains("E0526"), "{err}");
+    let zones =
+        |plan: &str| tgac(&["solve", &dom, plan, "--algorithm", "zones", "--error-format", "json"]);
+    let (rc, out, err) = zones(planned.to_str().unwrap());
+    assert_eq!(rc, 0, "{err}");
+    assert!(out.starts_with("controllable"), "{out}");
+    for (file, code) in
+        [("two_arms_overlap.tplan", "E0332"), ("two_arms_no_resource.tplan", "E0526")]
+    {
+        let (rc, _, err) = zones(dir.join(file).to_str().unwrap());
+        assert_ne!(rc, 0, "{file}: {err}");
+        assert!(err.contains(code), "{file}: {err}");
+    }
+    let platinum = tmp("arms.platinum");
+    let (rc, _, err) =
+        tgac(&["plan", &dom, &problem, "-o", platinum.to_str().unwrap(), "--to", "platinum"]);
+    assert_eq!(rc, 0, "{err}");
+    let text = std::fs::read_to_string(&platinum).unwrap();
+    assert!(text.contains("Left.arm 6 BEFORE [0, infty] Right.arm 7"), "{text}");
 }
 
 #[test]

@@ -15,6 +15,7 @@ mod network;
 mod overlap;
 mod platinum;
 pub mod platinum_lexer;
+mod projection;
 mod relations;
 mod resolve;
 mod resources;
@@ -28,6 +29,7 @@ pub use check::{
 pub use ids::{identifier, platinum_ids, unit_ids};
 pub use overlap::forced_overlap;
 pub use platinum::{is_platinum, read_platinum};
+pub use projection::project_resources;
 pub use relations::{ddl_name, platinum_relations};
 pub use resolve::{named_uncontrollable, names_value, names_value_of, resolve_with};
 pub use resources::check_profile;

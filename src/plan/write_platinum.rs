@@ -11,8 +11,15 @@ use crate::ir::{Interval, Plan, Relation, Token, TokenPoint};
 use std::fmt::Write;
 
 /// PLATINUm plan text for `plan` (read back by [`read_platinum`](super::read_platinum)
-/// it gives the same plan, up to spans).
+/// it gives the same plan, up to spans). PLATINUm's text has no resource timelines: a
+/// plan with some is written as [`project_resources`](super::project_resources) gives it
+/// (their relations moved onto the tokens they equal), else without them.
 pub fn write_platinum(plan: &Plan) -> String {
+    if !plan.resources.is_empty()
+        && let Some(p) = super::projection::project_resources(plan)
+    {
+        return write_platinum(&p);
+    }
     let ids = platinum_ids(plan);
     let mut out = format!("horizon = {}\n", plan.horizon);
     let split = observed_tail(plan);

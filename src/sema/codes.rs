@@ -200,6 +200,6 @@ pub const CODES: &[CodeInfo] = &[
     c(
         "W0205",
         "resource grounded away",
-        "A RenewableResource that no plan can overload: every REQUIREMENT on it is made by a synchronization of a value of one and the same state variable, EQUALS its trigger, and the requirements of one body ask at most the capacity together, and no synchronization is triggered on the resource itself. The tokens of one timeline never overlap, so at most one requirement holds at a time and the capacity is never exceeded. The grounding drops the resource, its requirements, their relations and the constraints on their amounts, and the planner and the lowering take the domain (PLATINUm's GECKO and satellite families). Any other resource stops at E0228.",
+        "A RenewableResource that no plan can overload: every REQUIREMENT on it is made by a synchronization of a value of one and the same state variable, EQUALS its trigger, and the requirements of one body ask at most the capacity together, and no synchronization is triggered on the resource itself. The tokens of one timeline never overlap, so at most one requirement holds at a time and the capacity is never exceeded. The grounding drops the resource, its requirements, their relations and the constraints on their amounts, so that the planner has fewer flaws and the automata can take the domain (PLATINUm's GECKO and satellite families). Any other resource is grounded as a resource timeline that the planner schedules (docs/resources.md).",
     ),
 ];

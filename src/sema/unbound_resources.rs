@@ -5,7 +5,8 @@
 //! timeline never overlap, so at most one requirement holds at a time, and the profile
 //! never exceeds the capacity. Such a resource is grounded away with W0205 (its
 //! requirements, their relations and the constraints on their amounts are dropped), so
-//! that the planner and the lowering, which have no resources yet, take the domain.
+//! that the planner has no resource flaws to resolve and the lowering, which has no
+//! resources yet, takes the domain.
 
 use super::hir::{BodyH, CompKind, DomainHir, TimelineRef};
 use super::resources::{max_amount, room};

@@ -447,10 +447,12 @@ pub const CODES: &[CodeInfo] = &[
     CodeInfo {
         code: "E0526",
         title: "resources are not modelled in the automata",
-        explanation: "The paper encoding has no resource observer yet: a plan with resource \
-                      timelines, or over a domain whose synchronizations use a resource, is not \
-                      lowered to automata (its precedences between resource tokens would be \
-                      lost). Such a plan is checked for its resource profile (E0332, E0333) and \
+        explanation: "The paper encoding has no resource observer yet. A plan with resource \
+                      timelines is lowered only when its profile is safe (no E0332, E0333: its \
+                      precedences keep every resource within bounds) and each resource token \
+                      EQUALS a token of a state variable, onto which its relations are moved; \
+                      otherwise, and for a plan over a domain whose synchronizations use a \
+                      resource but with no timeline of it, it is not lowered. Such a plan is \
                       decided on its temporal network by the STNU path when it is an STNU.",
     },
     CodeInfo {

@@ -33,9 +33,15 @@ pub fn lower(
     plan: &Plan,
     opts: &Options,
 ) -> (Option<Network>, Vec<Diagnostic>) {
-    if let Some(d) = resources_refused(domain, plan) {
-        return (None, vec![d]);
-    }
+    let projected;
+    let plan = match resources(domain, plan) {
+        Ok(Some(p)) => {
+            projected = p;
+            &projected
+        }
+        Ok(None) => plan,
+        Err(d) => return (None, vec![d]),
+    };
     let gapped;
     let plan = if plan.tokens().all(|(_, t)| t.joined) {
         plan
@@ -50,18 +56,43 @@ pub fn lower(
     }
 }
 
-/// E0526: the automata have no resources yet (docs/resources.md); a plan with resource
-/// timelines, or over a domain whose synchronizations use a resource, is decided by the
-/// STNU path (`stnu::recognise`, whose network holds the resource tokens and their
-/// precedences) after `plan::check_profile`.
-fn resources_refused(domain: Option<&Domain>, plan: &Plan) -> Option<Diagnostic> {
+/// A plan with resources for the automata, which have no resource observer yet
+/// (docs/resources.md): when its profile is safe (`plan::check_profile`: its
+/// precedences already keep every resource within bounds) and every resource token
+/// equals a token of a state variable, the plan with its resource relations moved onto
+/// those tokens (`plan::project_resources`) — every run the automata accept then meets
+/// the precedences, so no resource leaves its bounds. Otherwise E0526; `Ok(None)`: no
+/// resources.
+fn resources(domain: Option<&Domain>, plan: &Plan) -> Result<Option<Plan>, Diagnostic> {
     let used = domain.and_then(|d| {
         let r = d.syncs.iter().flat_map(|s| &s.bodies).flat_map(|b| &b.uses).next()?;
         Some(d.resources[r.resource].qualified_name())
     });
-    let name = plan.resources.first().map(|t| t.name.clone()).or(used)?;
-    Some(
+    let Some(name) = plan.resources.first().map(|t| t.name.clone()).or(used) else {
+        return Ok(None);
+    };
+    let refused = |why: &str| {
         Diagnostic::error("E0526", format!("the resource {name} is not modelled in the automata"))
-            .note("a plan with resources is decided on its temporal network: `tgac solve` (auto, or `--algorithm stnu`) when the plan is an STNU (docs/resources.md)"),
-    )
+            .note(why.to_string())
+            .note("a plan with resources is decided on its temporal network: `tgac solve` (auto, or `--algorithm stnu`) when the plan is an STNU (docs/resources.md)")
+    };
+    if plan.resources.is_empty() {
+        return Err(refused(
+            "the plan has no timeline of it, so nothing says which of its tokens use it",
+        ));
+    }
+    let Some(d) = domain else { return Err(refused("the plan's resources need their domain")) };
+    let resolved = crate::plan::resolve_with(plan, d, &[]).0;
+    let stn = crate::ir::stn::Stn::from_plan(plan, resolved.as_ref(), Some(d));
+    if crate::diagnostic::has_errors(&crate::plan::check_profile(plan, d, &stn)) {
+        return Err(refused(
+            "its profile is not safe (E0332, E0333): the automata cannot tell a run that overloads it",
+        ));
+    }
+    match crate::plan::project_resources(plan) {
+        Some(p) => Ok(Some(p)),
+        None => Err(refused(
+            "a resource token equals no token of a state variable, so its precedences have no place in the automata",
+        )),
+    }
 }
