@@ -42,6 +42,8 @@ fn plan(timelines: Vec<PlanTimeline>, relations: Vec<Relation>, horizon: i64) ->
         horizon,
         timelines,
         relations,
+        resources: Vec::new(),
+        resource_relations: Vec::new(),
         origin: Origin::generated("test"),
     }
 }
