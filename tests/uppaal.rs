@@ -185,10 +185,16 @@ const REFUSALS: &[(&str, &str, &str, &str)] = &[
     ),
     ("clock x;\nprocess P() { state a { x < 5 }; init a; }\nsystem P;", "", "E0813", "x < 5"),
     (
-        "int[0,5] n;\nvoid f() { while (n < 3) { n++; } }\nprocess P() { state a, b; init a; trans a -> b { assign f(); }; }\nsystem P;",
+        "int f() { int i = 0; while (i < 200000) { i++; } return i; }\nconst int N = f();\nprocess P() { state a; init a; }\nsystem P;",
         "",
         "E0814",
-        "n < 3",
+        "while",
+    ),
+    (
+        "clock y;\nint[0,5] n;\nbool f() { while (n < 3) { if (y > 2) return true; n++; } return false; }\nprocess P() { state a, b; init a; trans a -> b { guard f(); }; }\nsystem P;",
+        "",
+        "E0812",
+        "y",
     ),
     (
         "int a[2];\nprocess P() { state s, t; init s; trans s -> t { assign a[2] = 1; }; }\nsystem P;",
@@ -204,16 +210,10 @@ const REFUSALS: &[(&str, &str, &str, &str)] = &[
     ),
     ("process P() { state a; init a; }\nsystem P;", "control: A<> P.nowhere", "E0819", "P.nowhere"),
     (
-        "clock x; int[0,1] n;\nvoid r() { if (n > 0) x = 0; }\nprocess P() { state a, b; init a; trans a -> b { assign r(); }; }\nsystem P;",
+        "clock x;\nprocess P() { state a, b; init a; trans a -> b { assign x = -1; }; }\nsystem P;",
         "",
         "E0820",
-        "x = 0",
-    ),
-    (
-        "int[0,3] a; int[0,3] b;\nvoid swap() { int t = a; a = b; b = t; }\nprocess P() { state s, t; init s; trans s -> t { assign swap(); }; }\nsystem P;",
-        "",
-        "E0821",
-        "t",
+        "x = -1",
     ),
     ("process P() { state a; init a; trans a -> { }; }", "", "E0801", "{"),
     ("process P() { state a; init b; }", "", "E0810", "b"),
@@ -815,25 +815,84 @@ const LANGUAGE: &[(&str, &str, &str, &str)] = &[
         "sat",
     ),
     (
-        "function: loop over the state",
+        "function: while over the state",
         "int[0,5] n;\nvoid f() { while (n < 3) { n++; } }\nprocess P() { state a, c; init a; trans a -> c { assign f(); }; }\nsystem P;",
-        "",
-        "E0814",
+        "E<> n == 3",
+        "sat",
+    ),
+    (
+        "function: for (init; cond; step) over the state",
+        "int[0,9] n = 4;\nint[0,9] m;\nvoid f() { int i; for (i = 0; i < n; i++) { m = m + 2; } m = m / 2; }\nprocess P() { state a, c; init a; trans a -> c { assign f(); }; }\nsystem P;",
+        "E<> m == 4",
+        "sat",
+    ),
+    (
+        "function: do ... while over the state",
+        "int[0,9] n = 0;\nvoid f() { do { n++; } while (n < 0); }\nprocess P() { state a, c; init a; trans a -> c { assign f(); }; }\nsystem P;",
+        "E<> n == 1",
+        "sat",
+    ),
+    (
+        "function: local array, loop over the state",
+        "int[0,3] len = 3;\nint a[3] = {4, 5, 6};\nvoid f() { int t[3]; int i = 0; while (i < len) { t[i] = a[i]; i++; } a[0] = t[2]; a[2] = t[0]; }\nprocess P() { state s, c; init s; trans s -> c { assign f(); }; }\nsystem P;",
+        "E<> a[0] == 6 && a[2] == 4",
+        "sat",
+    ),
+    (
+        "function: reference parameter, loop over the state",
+        "int[0,9] n;\nint[0,9] k = 3;\nvoid f(int &x) { while (x < k) { x++; } }\nprocess P() { state a, c; init a; trans a -> c { assign f(n); }; }\nsystem P;",
+        "E<> n == 3",
+        "sat",
+    ),
+    (
+        "function: a guard calling a loop over the state",
+        "int[0,5] n = 2;\nbool big() { int i = 0; while (i < n) { i++; } return i >= 2; }\nprocess P() { state a, c; init a; trans a -> c { guard big(); }; }\nsystem P;",
+        "E<> P.c",
+        "sat",
     ),
     (
         "function: recursion",
-        "int[0,5] n;\nint f(int k) { return k == 0 ? 0 : f(k - 1); }\nprocess P() { state a, c; init a; trans a -> c { assign n = f(n); }; }\nsystem P;",
-        "",
-        "E0810",
+        "int[0,5] n = 2;\nint f(int k) { return k == 0 ? 0 : 2 + f(k - 1); }\nprocess P() { state a, c; init a; trans a -> c { assign n = f(n); }; }\nsystem P;",
+        "E<> n == 4",
+        "sat",
+    ),
+    (
+        "function: recursion deeper than 100 calls",
+        "int[0,200] n = 150;\nint f(int k) { return k == 0 ? 0 : f(k - 1); }\nprocess P() { state a, c; init a; trans a -> c { assign n = f(n); }; }\nsystem P;",
+        "E<> P.c",
+        "E0616",
+    ),
+    (
+        "function: an assignment out of range, run on the state",
+        "int[0,3] n;\nvoid f() { int i = 0; while (i <= n + 3) { n++; i++; } }\nprocess P() { state a, c; init a; trans a -> c { assign f(); }; }\nsystem P;",
+        "E<> P.c",
+        "E0601",
+    ),
+    (
+        "function: an index out of bounds, run on the state",
+        "int a[2];\nint[0,3] n = 3;\nvoid f() { int i = 0; while (i < n) { a[i] = 1; i++; } }\nprocess P() { state s, c; init s; trans s -> c { assign f(); }; }\nsystem P;",
+        "E<> P.c",
+        "E0615",
+    ),
+    (
+        "function: a clock reset under a condition on the state",
+        "clock x;\nint[0,1] n = 1;\nvoid f() { if (n == 1) { x = 0; } }\nprocess P() { state a { x <= 3 }, c, d; init a; trans a -> c { guard x >= 2; assign f(); }, c -> d { guard x >= 1 && x <= 1; }; }\nsystem P;",
+        "E<> P.d",
+        "sat",
     ),
     ("struct", "struct { int a; } s;", "", "E0806"),
-    ("meta", "meta int m;", "", "E0806"),
+    (
+        "meta",
+        "meta int m;\nint[0,9] n;\nprocess P() { state a, c; init a; trans a -> c { assign m = 4, n = m; }; }\nsystem P;",
+        "E<> n == 4",
+        "sat",
+    ),
     ("double", "double d;", "", "E0802"),
     (
-        "break",
-        "int[0,5] n;\nvoid f() { for (i : int[0,2]) { break; } }\nprocess P() { state a, c; init a; trans a -> c { assign f(); }; }\nsystem P;",
-        "",
-        "E0806",
+        "break, continue",
+        "int[0,5] n;\nvoid f() { for (i : int[0,4]) { if (i == 1) continue; if (i == 3) break; n = n + 1; } }\nprocess P() { state a, c; init a; trans a -> c { assign f(); }; }\nsystem P;",
+        "E<> n == 2",
+        "sat",
     ),
     (
         "bitwise operators",
@@ -878,6 +937,195 @@ fn the_language_construct_by_construct() {
             failures.push(format!("{construct}: {got}, expected {want}"));
         }
         assert!(!want.starts_with('E') || tgac::cli::codes::lookup(want).is_some(), "{want}");
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+/// Functions run on the state when an edge is taken (a loop whose condition reads
+/// the state, recursion, `break`, ...): (what, global declarations, the edge's
+/// labels, the successor worked out by hand). The model is one process `P` with a
+/// clock `x` and one edge `a -> b`; the successor is the values of the variables
+/// named in it (`name=value`, `y:=k` for a reset of clock `y`), `disabled` when the guard
+/// is false, or the code of the run-time error (with `~text` the message holds).
+const SUCCESSORS: &[(&str, &str, &str, &str)] = &[
+    (
+        "dequeue: a for loop over the queue",
+        "int q[3] = {1, 2, 3}; int[0,3] len = 3;
+         void dequeue() { int i; for (i = 0; i + 1 < len; i++) q[i] = q[i + 1]; len--; q[len] = 0; }",
+        "assign dequeue();",
+        "q[0]=2 q[1]=3 q[2]=0 len=2",
+    ),
+    (
+        "a guard calling a while loop: true",
+        "int q[3] = {1, 2, 0}; int[0,3] len = 2;
+         bool queued(int u) { int i = 0; while (i < len) { if (q[i] == u) return true; i++; } return false; }",
+        "guard queued(2);",
+        "len=2",
+    ),
+    (
+        "a guard calling a while loop: false",
+        "int q[3] = {1, 2, 0}; int[0,3] len = 2;
+         bool queued(int u) { int i = 0; while (i < len) { if (q[i] == u) return true; i++; } return false; }",
+        "guard queued(3);",
+        "disabled",
+    ),
+    (
+        "a local array, two while loops",
+        "int q[3] = {1, 2, 3}; int[0,3] len = 3;
+         void rev() { int t[3]; int i = 0; while (i < len) { t[i] = q[i]; i++; }
+                      i = 0; while (i < len) { q[i] = t[len - 1 - i]; i++; } }",
+        "assign rev();",
+        "q[0]=3 q[1]=2 q[2]=1",
+    ),
+    (
+        "a reference to an array element",
+        "int a[2] = {0, 1}; int[0,9] lim = 4;
+         void upto(int &v) { while (v < lim) v++; }",
+        "assign upto(a[1]);",
+        "a[0]=0 a[1]=4",
+    ),
+    (
+        "do ... while",
+        "int n = 1; int k = 5;
+         void dbl() { do { n = n * 2; } while (n < k); }",
+        "assign dbl();",
+        "n=8",
+    ),
+    (
+        "for (i : T) with break",
+        "typedef int[0,2] id_t; int q[3] = {5, 0, 0}; int[0,3] pos = 3;
+         void first() { for (i : id_t) { if (q[i] == 0) { pos = i; break; } } }",
+        "assign first();",
+        "pos=1",
+    ),
+    (
+        "continue",
+        "int q[4] = {1, 2, 3, 4}; int[0,4] len = 4; int s;
+         void odd() { int i = 0; while (i < len) { i++; if (q[i - 1] % 2 == 0) continue; s += q[i - 1]; } }",
+        "assign odd();",
+        "s=4",
+    ),
+    (
+        "recursion on the state",
+        "int[0,10] n = 4; int[0,200] r;
+         int fact(int k) { if (k <= 1) return 1; return k * fact(k - 1); }",
+        "assign r = fact(n);",
+        "r=24",
+    ),
+    (
+        "an array by value is a copy",
+        "int q[3] = {1, 2, 3}; int[0,3] len = 2; int s;
+         int total(int a[3]) { int t = 0; int i = 0; while (i < len) { t += a[i]; a[i] = 0; i++; } return t; }",
+        "assign s = total(q);",
+        "s=3 q[0]=1 q[1]=2",
+    ),
+    (
+        "an exchange through a local (E0821 at load time)",
+        "int a = 1; int b = 2;
+         void swap() { int t = a; a = b; b = t; }",
+        "assign swap();",
+        "a=2 b=1",
+    ),
+    (
+        "a clock reset under a condition on the state (E0820 at load time)",
+        "int n = 1; clock y;
+         void f() { if (n > 0) y = 2; n = 0; }",
+        "assign f();",
+        "n=0 y:=2",
+    ),
+    (
+        "a meta variable as a temporary",
+        "meta int tmp; int a = 3; int[0,3] len = 3;
+         void f() { int i = 0; while (i < len) { tmp = a; a = tmp + 1; i++; } }",
+        "assign f();",
+        "a=6",
+    ),
+    (
+        "the label's order: updates before and after the call",
+        "int n = 1; int[0,3] len = 2;
+         void f() { int i = 0; while (i < len) { n = n * 3; i++; } }",
+        "assign n = n + 1, f(), len = 0;",
+        "n=18 len=0",
+    ),
+    (
+        "an assignment out of range",
+        "int[0,3] n = 0; bool go = true;
+         void f() { while (go) n++; }",
+        "assign f();",
+        "E0601 ~in `f`: assignment n := 4 is out of range [0,3]",
+    ),
+    (
+        "a local out of its range",
+        "int[0,9] len = 5;
+         void f() { int[0,3] i = 0; while (i < len) i++; }",
+        "assign f();",
+        "E0601 ~i (a local of `f`) := 4",
+    ),
+    (
+        "an index out of bounds",
+        "int a[2]; int[0,3] n = 3;
+         void f() { int i = 0; while (i < n) { a[i] = 1; i++; } }",
+        "assign f();",
+        "E0615 ~index 2 is outside an array of size 2",
+    ),
+    (
+        "recursion too deep",
+        "int[0,1000] n = 1000; int r;
+         int d(int k) { if (k == 0) return 0; return 1 + d(k - 1); }",
+        "assign r = d(n);",
+        "E0616 ~calls nest more than 100 deep",
+    ),
+    (
+        "a loop that does not end",
+        "int n = 0;
+         void f() { while (n >= 0) n = 0; }",
+        "assign f();",
+        "E0616 ~more than 1000000 steps",
+    ),
+];
+
+#[test]
+fn functions_run_on_the_state_give_hand_computed_successors() {
+    use tgac::solver::semantics::System;
+    let mut failures = Vec::new();
+    for &(what, decls, labels, want) in SUCCESSORS {
+        let model = format!(
+            "{decls}\nprocess P() {{ clock x; state a, b; init a; trans a -> b {{ {labels} }}; }}\nsystem P;"
+        );
+        let mut sm = SourceMap::new();
+        let f = sm.add("m.xta", model.clone());
+        let m = uppaal::read_xta(f, "m", &model, None).unwrap_or_else(|d| panic!("{what}: {d:#?}"));
+        let edge = &m.net.automata[0].edges[0];
+        assert!(
+            edge.run.is_some() || edge.guard.test.is_some(),
+            "{what}: the edge should run a function on the state"
+        );
+        let sys = System::new(&m.net, &[]).unwrap();
+        let got = match sys.moves(&sys.initial()) {
+            Err(d) => format!("{} ~{}", d.code, d.message),
+            Ok(ms) if ms.is_empty() => "disabled".to_string(),
+            Ok(ms) => {
+                let mv = &ms[0];
+                let value = |w: &str| {
+                    if let Some((c, _)) = w.split_once(":=") {
+                        let i = m.net.clocks.iter().position(|k| k.name == c).map(|i| i + 1);
+                        let r = mv.resets.iter().find(|&&(j, _)| Some(j) == i);
+                        return r.map_or(format!("{c} not reset"), |r| format!("{c}:={}", r.1));
+                    }
+                    let n = w.split('=').next().unwrap();
+                    let v = m.net.vars.iter().position(|v| v.name == n);
+                    v.map_or(format!("{n}=?"), |v| format!("{n}={}", mv.target.vars[v]))
+                };
+                want.split_whitespace().map(value).collect::<Vec<_>>().join(" ")
+            }
+        };
+        let ok = match want.split_once(" ~") {
+            Some((code, text)) => got.starts_with(code) && got.contains(text),
+            None => got == want,
+        };
+        if !ok {
+            failures.push(format!("{what}: got `{got}`, expected `{want}`"));
+        }
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }

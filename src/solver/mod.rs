@@ -7,12 +7,14 @@
 //! The entry point for other stages is [`decide`]: a network and one of its
 //! queries in, a verdict (with the checked strategy or the counter-play) out.
 
+mod arith;
 pub mod check;
 pub mod game;
 pub mod optimal;
 pub mod order;
 pub mod print;
 pub mod readable;
+pub mod run;
 pub mod semantics;
 pub mod strategy;
 pub mod zone;
@@ -119,6 +121,22 @@ Widen the range or guard the edge so that the update cannot overflow.",
         title: "run-time error in an expression (division by zero, overflow)",
         explanation: "A data guard, an update or the query divided by zero or overflowed 64-bit \
 arithmetic in a reachable state. The solve stops; fix the expression or guard it.",
+    },
+    CodeInfo {
+        code: "E0615",
+        title: "run-time error: an array index out of bounds in a function",
+        explanation: "A function of an UPPAAL model that tgac runs on the state when an edge is \
+taken (one that loops over the state, or recurses) indexed an array outside its bounds. As in \
+UPPAAL, this is an error of the model: the solve stops, and the message names the function and the \
+index. Guard the index (`if (i < N) ...`) or give it a type within the array's bounds.",
+    },
+    CodeInfo {
+        code: "E0616",
+        title: "run-time error: a function ran too deep or too long",
+        explanation: "A function that tgac runs on the state when an edge is taken called \
+functions more than 100 deep (recursion that does not end soon enough), or ran more than 1,000,000 \
+steps (loop iterations and calls) in one edge: a loop that does not end, as UPPAAL would hang on \
+it. The solve stops with this message rather than overflowing the stack or running for ever.",
     },
     CodeInfo {
         code: "E0603",

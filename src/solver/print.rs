@@ -116,6 +116,7 @@ fn guard_text(net: &Network, e: &Edge) -> String {
     if let Some(d) = &e.guard.data {
         parts.push(expr_text(net, d));
     }
+    parts.extend(e.guard.test.and_then(|f| net.functions.get(f)).map(|f| f.name.clone()));
     if parts.is_empty() { "1".into() } else { parts.join(" && ") }
 }
 
@@ -145,6 +146,7 @@ fn assign_text(net: &Network, e: &Edge) -> String {
         .map(|(v, x)| format!("{} := {}", net.vars[*v].name, expr_text(net, x)))
         .collect();
     parts.extend(e.resets.iter().map(|&(c, v)| format!("{} := {v}", net.clocks[c].name)));
+    parts.extend(e.run.and_then(|f| net.functions.get(f)).map(|f| f.name.clone()));
     if parts.is_empty() { "1".into() } else { parts.join(", ") }
 }
 

@@ -9,6 +9,7 @@
 //! An update that leaves a variable's range, or an arithmetic error, is a run-time
 //! error of the model (as in UPPAAL): the solve stops with E0601 / E0602.
 
+use super::arith::binop;
 use super::zone::{Bound, Dbm, Federation};
 use crate::diagnostic::Diagnostic;
 use crate::ta::{
@@ -254,6 +255,12 @@ impl<'n> System<'n> {
                     None => true,
                     Some(g) => eval(g, &d.vars).map_err(|m| self.runtime(aut, e, m))? != 0,
                 };
+                let ok = ok
+                    && match e.guard.test {
+                        None => true,
+                        Some(f) => super::run::test(self.net, f, &d.vars)
+                            .map_err(|x| self.fault(aut, e, x))?,
+                    };
                 if ok {
                     es.push(i);
                 }
@@ -332,6 +339,23 @@ impl<'n> System<'n> {
                 target.vars[*v] = val;
             }
             resets.extend(edge.resets.iter().map(|&(c, v)| (c + 1, v as i32)));
+            if let Some(f) = edge.run {
+                let (_, rs) = super::run::run(self.net, f, &mut target.vars)
+                    .map_err(|x| self.fault(aut, edge, x))?;
+                if let Some(&(c, v)) = rs.iter().find(|&&(_, v)| v > MAX_CLOCK_CONSTANT) {
+                    let message = format!(
+                        "in `{}`: clock reset {} := {v} is out of range [0,{MAX_CLOCK_CONSTANT}]",
+                        self.net.functions[f].name, self.net.clocks[c].name
+                    );
+                    return Err(self.fault(
+                        aut,
+                        edge,
+                        super::run::Fault { code: "E0601", message },
+                    ));
+                }
+                resets.retain(|&(c, _)| rs.iter().all(|&(x, _)| x + 1 != c));
+                resets.extend(rs.iter().map(|&(c, v)| (c + 1, v as i32)));
+            }
         }
         Ok(Move { parts, controllable, guard, resets, target })
     }
@@ -349,8 +373,13 @@ impl<'n> System<'n> {
     }
 
     fn runtime(&self, aut: AutId, edge: &Edge, msg: String) -> Diagnostic {
-        let a = &self.net.automata[aut];
         let code = if msg.contains("out of range") { "E0601" } else { "E0602" };
+        self.fault(aut, edge, super::run::Fault { code, message: msg })
+    }
+
+    /// The run-time error `f` of `edge` (its update, guard or function).
+    fn fault(&self, aut: AutId, edge: &Edge, f: super::run::Fault) -> Diagnostic {
+        let (a, code, msg) = (&self.net.automata[aut], f.code, f.message);
         let mut d = Diagnostic::error(
             code,
             format!(
@@ -593,26 +622,6 @@ pub fn eval(e: &Expr, vars: &[i64]) -> Result<i64, String> {
                 eval(b, vars)?
             }
         }
-    })
-}
-
-fn binop(op: BinOp, x: i64, y: i64) -> Result<i64, String> {
-    let ovf = || "arithmetic overflow".to_string();
-    Ok(match op {
-        BinOp::Add => x.checked_add(y).ok_or_else(ovf)?,
-        BinOp::Sub => x.checked_sub(y).ok_or_else(ovf)?,
-        BinOp::Mul => x.checked_mul(y).ok_or_else(ovf)?,
-        BinOp::Div | BinOp::Mod if y == 0 => return Err("division by zero".into()),
-        BinOp::Div => x.checked_div(y).ok_or_else(ovf)?,
-        BinOp::Mod => x.checked_rem(y).ok_or_else(ovf)?,
-        BinOp::And => (x != 0 && y != 0) as i64,
-        BinOp::Or => (x != 0 || y != 0) as i64,
-        BinOp::Lt => (x < y) as i64,
-        BinOp::Le => (x <= y) as i64,
-        BinOp::Eq => (x == y) as i64,
-        BinOp::Ne => (x != y) as i64,
-        BinOp::Ge => (x >= y) as i64,
-        BinOp::Gt => (x > y) as i64,
     })
 }
 

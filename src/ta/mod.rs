@@ -13,10 +13,13 @@
 
 pub mod builder;
 pub mod lower;
+mod ops;
+pub mod program;
 mod validate;
 
 use crate::diagnostic::{CodeInfo, Diagnostic};
 use crate::source::Origin;
+pub use ops::BinOp;
 use serde::{Deserialize, Serialize};
 
 pub type ClockId = usize;
@@ -35,6 +38,10 @@ pub struct Network {
     pub channels: Vec<Channel>,
     pub automata: Vec<Automaton>,
     pub queries: Vec<Query>,
+    /// Functions run on the discrete state when an edge is taken ([`Edge::run`],
+    /// [`Guard::test`]); UPPAAL models only.
+    #[serde(skip_serializing_if = "Vec::is_empty", default)]
+    pub functions: Vec<program::Function>,
 }
 
 #[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -168,50 +175,15 @@ pub enum Expr {
     Cond(Box<Expr>, Box<Expr>, Box<Expr>),
 }
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum BinOp {
-    Add,
-    Sub,
-    Mul,
-    Div,
-    Mod,
-    And,
-    Or,
-    Lt,
-    Le,
-    Eq,
-    Ne,
-    Ge,
-    Gt,
-}
-
-impl BinOp {
-    /// The operator in UPPAAL's (C-like) syntax.
-    pub fn symbol(self) -> &'static str {
-        match self {
-            BinOp::Add => "+",
-            BinOp::Sub => "-",
-            BinOp::Mul => "*",
-            BinOp::Div => "/",
-            BinOp::Mod => "%",
-            BinOp::And => "&&",
-            BinOp::Or => "||",
-            BinOp::Lt => "<",
-            BinOp::Le => "<=",
-            BinOp::Eq => "==",
-            BinOp::Ne => "!=",
-            BinOp::Ge => ">=",
-            BinOp::Gt => ">",
-        }
-    }
-}
-
 #[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
 pub struct Guard {
     pub clocks: Vec<ClockAtom>,
     #[serde(skip_serializing_if = "Option::is_none", default)]
     pub data: Option<Expr>,
+    /// A function of the network returning the rest of the data guard, run on the
+    /// discrete state (a guard calling a function that loops over the state).
+    #[serde(skip_serializing_if = "Option::is_none", default)]
+    pub test: Option<program::FuncId>,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -240,6 +212,11 @@ pub struct Edge {
     pub resets: Vec<(ClockId, i64)>,
     /// Data assignments `v := e`, applied in order.
     pub updates: Vec<(VarId, Expr)>,
+    /// A function of the network run after the updates on the discrete state (an
+    /// UPPAAL assignment label that cannot be computed at load time); its clock
+    /// resets are applied with `resets`.
+    #[serde(skip_serializing_if = "Option::is_none", default)]
+    pub run: Option<program::FuncId>,
     pub controllable: bool,
     pub origin: Origin,
 }
@@ -547,6 +524,7 @@ impl Edge {
             sync: None,
             resets: Vec::new(),
             updates: Vec::new(),
+            run: None,
             controllable,
             origin,
         }

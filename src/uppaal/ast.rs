@@ -218,6 +218,9 @@ pub enum Stmt {
     While(Expr, Box<Stmt>, Sp),
     DoWhile(Box<Stmt>, Expr, Sp),
     Return(Option<Expr>, Sp),
+    /// `break;` and `continue;` (run on the state only: `elab::compile`).
+    Break(Sp),
+    Continue(Sp),
     Empty,
 }
 

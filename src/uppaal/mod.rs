@@ -5,7 +5,8 @@
 //! Stages: [`lexer`] (logos) → [`parse`] (recursive descent over declarations,
 //! labels and queries, in place in the file) → [`xml`] / [`xta`] (the two container
 //! formats, into one [`model::Model`]) → [`elab`] (templates instantiated, arrays,
-//! selects and channel arrays expanded, functions run by a symbolic interpreter).
+//! selects and channel arrays expanded, functions run by a symbolic interpreter at
+//! load time, or compiled ([`crate::ta::program`]) to run on the state).
 //! Anything outside the subset (docs/uppaal.md) is refused with a coded diagnostic
 //! at its place.
 
@@ -47,7 +48,7 @@ pub fn read(
     if let Some((qf, qt)) = queries {
         model.queries = xta::read_queries(qf, qt)?;
     }
-    let mut out = elab::elaborate(file, name, &model)?;
+    let mut out = elab::elaborate(file, name, text, &model)?;
     // The note only when the file says something else (`tgac build --emit xml,q`
     // writes the same queries in both).
     let same = |texts: &Vec<String>| texts.iter().eq(model.queries.iter().map(|q| &q.text));
@@ -74,7 +75,7 @@ pub fn read_xta(
     if let Some((qf, qt)) = queries {
         model.queries = xta::read_queries(qf, qt)?;
     }
-    elab::elaborate(file, name, &model)
+    elab::elaborate(file, name, text, &model)
 }
 
 /// True when `text` looks like UPPAAL XML (an `<nta>` document).
@@ -154,9 +155,9 @@ functions at load time and needs their bodies.",
     CodeInfo {
         code: "E0806",
         title: "construct outside the subset",
-        explanation: "The construct named in the message (struct, scalar, meta, string, process \
-priority, partial instantiation, bitwise operator, break/continue, deadlock, \
-sup/inf/leads-to query, a local clock, ...) is not part of the UPPAAL subset tgac reads (see \
+        explanation: "The construct named in the message (struct, scalar, string, process \
+priority, partial instantiation, bitwise operator, deadlock, field access in a function, a \
+channel parameter of a function run on the state, sup/inf/leads-to query, a local clock, ...) is not part of the UPPAAL subset tgac reads (see \
 docs/uppaal.md). It is refused rather than misread.",
     },
     CodeInfo {
@@ -198,9 +199,13 @@ bounds, no lower bounds, no data conditions). Write `x <= c`, and move other con
     CodeInfo {
         code: "E0814",
         title: "a function cannot be run at load time",
-        explanation: "Functions are run at load time by a symbolic interpreter: a loop must \
-have a condition that does not depend on the state (loop counters are locals, bounds constants), \
-runs at most 100000 steps, and functions may call each other at most 64 deep (no recursion).",
+        explanation: "Functions are run at load time by a symbolic interpreter where they can be \
+(their effect becomes expressions over the state before the edge), and otherwise compiled and run \
+on the state when the edge is taken (a loop whose condition reads the state, recursion, `break`, \
+`continue`, a clock reset under a condition on the state). What must be known when the model is \
+read cannot be run on a state: a constant's value, an array size, a range, a select's bounds and a \
+query are computed at load time, with loops of at most 100000 steps and calls at most 64 deep, \
+without recursion or `break`/`continue`.",
     },
     CodeInfo {
         code: "E0815",
@@ -237,18 +242,20 @@ without a name or locations, or a transition whose `source`/`target` names no lo
     CodeInfo {
         code: "E0820",
         title: "clock reset outside the subset",
-        explanation: "Clocks are reset to non-negative constants (a negative reset is refused), \
-unconditionally on the edge: a \
-reset inside an `if` whose condition depends on the state, or after a conditional `return`, \
-would make the edge's clock effect depend on data, which a timed game edge cannot express. Split \
-the edge into two with complementary guards.",
+        explanation: "Clocks are reset to non-negative integers (a reset to a negative constant is \
+refused). A reset whose value or condition depends on the state (inside a function's `if` on the \
+state, or computed from variables) is made when the edge is taken, by the function run on the \
+state; a negative value there is the run-time error E0601. A clock can only be assigned (`x = e`): \
+`x += 1` and `x++` on a clock are refused.",
     },
     CodeInfo {
         code: "E0821",
-        title: "an edge's updates exchange values",
-        explanation: "Updates are run at load time into one expression per variable over the \
-state before the edge, then ordered so that each reads the values before the edge. When two \
-updates each read what the other writes (an exchange), no order works; use a variable of its own.",
+        title: "an edge's updates exchange values (no longer emitted)",
+        explanation: "No longer emitted. Updates are run at load time into one expression per \
+variable over the state before the edge, then ordered so that each reads the values before the \
+edge; when two updates each read what the other writes (an exchange through a function's local), \
+no order works, and this code refused the edge. Such an edge is now run on the state when it is \
+taken, as UPPAAL runs it.",
     },
     CodeInfo {
         code: "W0801",

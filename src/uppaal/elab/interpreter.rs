@@ -37,6 +37,8 @@ pub(super) struct Exec<'a> {
     pub(super) ret: Option<Expr>,
     pub(super) depth: usize,
     pub(super) steps: usize,
+    /// The functions being called, innermost last: a body sees its own name.
+    pub(super) calling: Vec<(String, Sym)>,
     pub(super) in_query: bool,
 }
 
@@ -54,6 +56,7 @@ impl<'a> Exec<'a> {
             ret: None,
             depth: 0,
             steps: 0,
+            calling: Vec::new(),
             in_query: false,
         }
     }
@@ -79,6 +82,7 @@ impl<'a> Exec<'a> {
         self.frames
             .last()
             .and_then(|f| f.get(n))
+            .or_else(|| self.calling.iter().rev().find(|(k, _)| k == n).map(|(_, s)| s.clone()))
             .ok_or_else(|| self.err("E0810", sp, format!("unknown name `{n}`"), "not declared"))
     }
 

@@ -5,6 +5,7 @@
 //! results are expressions over the state before the edge (so a function becomes a
 //! list of updates; a condition that depends on the state becomes `c ? a : b`).
 
+mod compile;
 mod declarations;
 mod evaluate;
 mod fold;
@@ -34,12 +35,15 @@ pub struct Elaborated {
     pub warnings: Vec<Diagnostic>,
 }
 
-pub fn elaborate(file: FileId, name: &str, m: &Model) -> R<Elaborated> {
+pub fn elaborate(file: FileId, name: &str, text: &str, m: &Model) -> R<Elaborated> {
     let mut el = Elab {
         file,
         net: Network { name: name.to_string(), ..Network::default() },
         warnings: Default::default(),
         qualified: HashMap::new(),
+        text: text.to_string(),
+        functions: Default::default(),
+        compiled: Default::default(),
     };
     let mut globals = Scope { map: HashMap::new(), parent: None };
     for d in &m.globals {
@@ -54,6 +58,7 @@ pub fn elaborate(file: FileId, name: &str, m: &Model) -> R<Elaborated> {
             .at(el.span((0, 0)), "no `system` line names a template")
             .help("end the system declarations with `system P, Q;`"));
     }
+    el.net.functions = el.functions.take();
     let mut queries = Vec::new();
     for q in &m.queries {
         // Diagnostics of a query point into its own file.

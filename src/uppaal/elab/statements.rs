@@ -13,7 +13,8 @@ const MAX_DEPTH: usize = 64;
 
 impl Exec<'_> {
     pub(super) fn call(&mut self, f: &str, args: &[E], sp: Sp) -> R<Expr> {
-        let Sym::Func(func, frame) = self.lookup(f, sp)? else {
+        let sym = self.lookup(f, sp)?;
+        let Sym::Func(func, frame) = sym.clone() else {
             return Err(self.err(
                 "E0811",
                 sp,
@@ -29,14 +30,23 @@ impl Exec<'_> {
                 "call",
             ));
         }
+        if self.calling.iter().any(|(n, _)| n == f) {
+            return Err(self.err(
+                "E0814",
+                sp,
+                "a recursive call is run on the state, not at load time",
+                "recursion",
+            ));
+        }
         if self.depth >= MAX_DEPTH {
             return Err(self.err(
                 "E0814",
                 sp,
-                "functions call each other too deeply (recursion is outside the subset)",
+                "functions call each other too deeply to be run at load time",
                 "call",
             ));
         }
+        self.tick(sp)?;
         let mut bound = Vec::new();
         for (p, a) in func.params.iter().zip(args) {
             let place =
@@ -61,9 +71,11 @@ impl Exec<'_> {
         self.base = self.names.len();
         self.names.extend(bound);
         self.frames.push(FrameRef::Frame(frame));
+        self.calling.push((f.to_string(), sym));
         self.depth += 1;
         let r = self.block(&func.body);
         self.depth -= 1;
+        self.calling.pop();
         self.frames.pop();
         let ret = std::mem::replace(&mut self.ret, saved.2);
         self.done = saved.1;
@@ -103,8 +115,8 @@ impl Exec<'_> {
             return Err(self.err(
                 "E0814",
                 sp,
-                format!("the loop runs more than {MAX_STEPS} steps at load time"),
-                "loop",
+                format!("the function runs more than {MAX_STEPS} steps at load time"),
+                "here",
             ));
         }
         Ok(())
@@ -230,6 +242,14 @@ impl Exec<'_> {
                     self.stmt(body)?;
                     self.names.pop();
                 }
+            }
+            Stmt::Break(sp) | Stmt::Continue(sp) => {
+                return Err(self.err(
+                    "E0814",
+                    *sp,
+                    "`break` and `continue` are run on the state, not at load time",
+                    "here",
+                ));
             }
             Stmt::Return(e, _) => {
                 let v = match e {

@@ -241,23 +241,37 @@ impl Elab {
         }
         let mut out = Vec::new();
         for c in combos {
-            let mut x = Exec::new(self, FrameRef::Frame(frame.clone()));
-            for (n, v) in &c {
-                x.bind(n, Place::Const(*v));
-            }
+            let mut x = self.exec(frame, &c);
             let mut guard = ta::Guard::default();
+            // conjuncts that call functions that run on the state
+            let mut late = Vec::new();
             if let Some(g) = &tr.guard {
                 for part in conjuncts(g) {
                     match x.clock_atom(part)? {
                         Some(a) => guard.clocks.push(a),
                         None => {
-                            let d = fold(x.rv(part)?);
-                            if !matches!(d, Expr::Bool(true) | Expr::Int(1)) {
-                                guard.and_data(d);
+                            let mark = self.warnings.borrow().len();
+                            match x.rv(part) {
+                                Ok(d) => {
+                                    let d = fold(d);
+                                    if !matches!(d, Expr::Bool(true) | Expr::Int(1)) {
+                                        guard.and_data(d);
+                                    }
+                                }
+                                Err(d) if runs_on_state(&d) => {
+                                    self.warnings.borrow_mut().truncate(mark);
+                                    x = self.exec(frame, &c);
+                                    late.push(part);
+                                }
+                                Err(d) => return Err(d),
                             }
                         }
                     }
                 }
+            }
+            if !late.is_empty() {
+                let sp = (late[0].span().0, late[late.len() - 1].span().1);
+                guard.test = Some(self.compile_test(frame, &c, &late, self.snippet(sp))?);
             }
             let syncs = match &tr.sync {
                 None => vec![(None, None)],
@@ -265,10 +279,7 @@ impl Elab {
                     x.channels(ch)?.into_iter().map(|(g, c)| (g, Some((c, *send)))).collect()
                 }
             };
-            for e in &tr.assign {
-                x.rv(e)?;
-            }
-            let (updates, resets) = x.finish(tr.span)?;
+            let (updates, resets, run) = self.assignments(tr, frame, &c)?;
             let sel = if c.is_empty() {
                 String::new()
             } else {
@@ -312,11 +323,51 @@ impl Elab {
                 });
                 edge.updates = updates.clone();
                 edge.resets = resets.clone();
+                edge.run = run;
                 out.push(edge);
             }
         }
         Ok(out)
     }
+}
+
+impl Elab {
+    /// The load-time interpreter in `frame` with the selected values bound.
+    fn exec(&self, frame: &Rc<Frame>, selects: &[(String, i64)]) -> Exec<'_> {
+        let mut x = Exec::new(self, FrameRef::Frame(frame.clone()));
+        for (n, v) in selects {
+            x.bind(n, Place::Const(*v));
+        }
+        x
+    }
+
+    /// A transition's assignments: updates and resets computed at load time, or,
+    /// when they cannot be, the label compiled into a function run on the state.
+    fn assignments(&self, tr: &Trans, frame: &Rc<Frame>, selects: &[(String, i64)]) -> R<Assigned> {
+        let mark = self.warnings.borrow().len();
+        let mut x = self.exec(frame, selects);
+        let effect =
+            tr.assign.iter().try_for_each(|e| x.rv(e).map(drop)).and_then(|_| x.finish(tr.span));
+        match effect {
+            Ok((updates, resets)) => Ok((updates, resets, None)),
+            Err(d) if runs_on_state(&d) => {
+                self.warnings.borrow_mut().truncate(mark);
+                let sp = (tr.assign[0].span().0, tr.assign[tr.assign.len() - 1].span().1);
+                let f = self.compile_label(frame, selects, &tr.assign, self.snippet(sp))?;
+                Ok((Vec::new(), Vec::new(), Some(f)))
+            }
+            Err(d) => Err(d),
+        }
+    }
+}
+
+type Assigned = (Vec<(ta::VarId, Expr)>, Vec<(ta::ClockId, i64)>, Option<ta::program::FuncId>);
+
+/// Whether the load-time interpreter gave up on something a function run on the
+/// state does: a loop or recursion on the state (E0814), a clock reset under a
+/// condition (E0820), updates that exchange values (E0821).
+fn runs_on_state(d: &crate::diagnostic::Diagnostic) -> bool {
+    matches!(d.code.as_str(), "E0814" | "E0820" | "E0821")
 }
 
 /// The top-level conjuncts of a guard or invariant.

@@ -68,6 +68,12 @@ pub struct Elab {
     pub(super) warnings: std::cell::RefCell<Vec<Diagnostic>>,
     /// `Process.name` of every process-local variable, clock and constant (for queries).
     pub(super) qualified: HashMap<String, Place>,
+    /// The model's text (the names of compiled labels are their text).
+    pub(super) text: String,
+    /// Functions compiled to run on the state (`compile`), the network's at the end.
+    pub(super) functions: std::cell::RefCell<Vec<ta::program::Function>>,
+    /// The compiled function of each (function, frame) pair.
+    pub(super) compiled: std::cell::RefCell<HashMap<(usize, usize), ta::program::FuncId>>,
 }
 
 impl Elab {
@@ -83,6 +89,13 @@ impl Elab {
         label: &str,
     ) -> Diagnostic {
         Diagnostic::error(code, msg).at(self.span(sp), label.to_string())
+    }
+
+    /// The text of the model at `sp`, with XML's entities replaced, on one line.
+    pub(super) fn snippet(&self, sp: Sp) -> String {
+        let t = self.text.get(sp.0..sp.1).unwrap_or_default();
+        let t = t.replace("&lt;", "<").replace("&gt;", ">").replace("&amp;", "&");
+        t.split_whitespace().collect::<Vec<_>>().join(" ")
     }
 
     pub(super) fn origin(&self, sp: Sp, what: String) -> Origin {

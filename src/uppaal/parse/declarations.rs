@@ -177,7 +177,8 @@ impl Parser<'_> {
                 Some("const") => is_const = true,
                 Some("urgent") => urgent = true,
                 Some("broadcast") => broadcast = true,
-                Some("meta") => return Err(self.refuse(self.here(), "E0806", "a `meta` variable")),
+                // a meta variable is kept in the state like any other (docs/uppaal.md)
+                Some("meta") => {}
                 Some("hybrid") => hybrid = true,
                 _ => break,
             }

@@ -61,10 +61,13 @@ impl Parser<'_> {
                 return Ok(Stmt::Return(e, (start, self.prev_end())));
             }
             Some(w @ ("break" | "continue")) => {
-                let what = format!("a `{w}` statement");
-                return Err(self.refuse(self.here(), "E0806", &what));
+                let brk = w == "break";
+                self.pos += 1;
+                self.expect(Tok::Semi)?;
+                let sp = (start, self.prev_end());
+                return Ok(if brk { Stmt::Break(sp) } else { Stmt::Continue(sp) });
             }
-            Some("int" | "bool" | "const" | "clock" | "chan" | "double" | "struct") => {
+            Some("int" | "bool" | "const" | "meta" | "clock" | "chan" | "double" | "struct") => {
                 let ty = self.ty()?;
                 return Ok(Stmt::Local { ty, vars: self.declarators()? });
             }
