@@ -1048,6 +1048,34 @@ const SUCCESSORS: &[(&str, &str, &str, &str)] = &[
         "n=18 len=0",
     ),
     (
+        "an array by reference",
+        "int q[3] = {1, 2, 3}; int[0,3] len = 2;
+         void clear(int &a[3]) { int i = 0; while (i < len) { a[i] = 0; i++; } }",
+        "assign clear(q);",
+        "q[0]=0 q[1]=0 q[2]=3",
+    ),
+    (
+        "a clock by reference, reset to a computed value",
+        "clock y; int[0,3] n = 2;
+         void rst(clock &c) { int i = 0; while (i < n) i++; c = i + 1; }",
+        "assign rst(y);",
+        "y:=3 n=2",
+    ),
+    (
+        "the returned value out of the return type's range",
+        "int[0,9] n = 3;
+         int[0,3] inc(int k) { int i = 0; while (i < k) i++; return i + 1; }",
+        "assign n = inc(n);",
+        "E0601 ~the returned value 4 is out of range [0,3]",
+    ),
+    (
+        "an argument out of its parameter's range",
+        "int[0,9] n = 3;
+         void f(int[0,2] k) { while (k > 0) k--; }",
+        "assign f(n);",
+        "E0601 ~k (a local of `f`) := 3",
+    ),
+    (
         "an assignment out of range",
         "int[0,3] n = 0; bool go = true;
          void f() { while (go) n++; }",

@@ -149,7 +149,9 @@ impl Machine<'_> {
         for (p, a) in func.params.iter().zip(args) {
             match (p, a) {
                 (Param::Value(s), Passed::Value(v)) => self.store(Addr::Slot(base + s), v)?,
-                (Param::Ref(r), Passed::Addr(a)) => self.refs[rbase + r] = a,
+                (Param::Ref(r), Passed::Addr(a)) if rbase + r < self.refs.len() => {
+                    self.refs[rbase + r] = a
+                }
                 (Param::Copy(s, _), Passed::Values(vs)) => {
                     for (k, v) in vs.into_iter().enumerate() {
                         self.store(Addr::Slot(base + s + k), v)?;
@@ -225,7 +227,7 @@ impl Machine<'_> {
                 let at = self.frame().base + slot;
                 for v in *lo..=*hi {
                     self.tick()?;
-                    self.stack[at] = v;
+                    self.set(at, v)?;
                     match self.block(body)? {
                         Flow::Break => break,
                         r @ Flow::Return(_) => return Ok(r),
@@ -250,13 +252,25 @@ impl Machine<'_> {
         Ok(match p {
             Place::Var(v) => Addr::Var(*v),
             Place::Slot(s) => Addr::Slot(self.frame().base + s),
-            Place::Ref(r) => self.refs[self.frame().rbase + r],
+            Place::Ref(r) => self.reference(*r)?,
             Place::Elem { base, index, len, stride } => {
                 let a = self.addr(base)?;
                 let k = self.index(index, *len)?;
                 a.plus(k * stride)
             }
         })
+    }
+
+    fn reference(&self, r: usize) -> R<Addr> {
+        let at = self.frame().rbase + r;
+        self.refs.get(at).copied().ok_or_else(|| self.fault("E0602", format!("no reference #{r}")))
+    }
+
+    /// Sets a slot directly (loop variables of `for (i : T)` and quantifiers).
+    fn set(&mut self, at: usize, v: i64) -> R<()> {
+        let slot = self.stack.get_mut(at);
+        *slot.ok_or_else(|| Fault { code: "E0602", message: format!("no slot #{at}") })? = v;
+        Ok(())
     }
 
     fn index(&mut self, index: &Term, len: usize) -> R<usize> {
@@ -269,7 +283,7 @@ impl Machine<'_> {
     fn clock(&mut self, p: &ClockPlace) -> R<ClockId> {
         Ok(match p {
             ClockPlace::Clock(c) => *c,
-            ClockPlace::Ref(r) => match self.refs[self.frame().rbase + r] {
+            ClockPlace::Ref(r) => match self.reference(*r)? {
                 Addr::Clock(c) => c,
                 _ => return Err(self.fault("E0602", "a reference that is not a clock".into())),
             },
@@ -310,7 +324,10 @@ impl Machine<'_> {
                 Some(VarKind::Bool) => (0, 1),
                 None => return Err(self.fault("E0602", format!("unknown variable #{x}"))),
             },
-            Addr::Slot(s) => self.ranges[s],
+            Addr::Slot(s) => match self.ranges.get(s) {
+                Some(&r) => r,
+                None => return Err(self.fault("E0602", format!("no slot #{s}"))),
+            },
             Addr::Clock(_) => {
                 return Err(self.fault("E0602", "a clock is assigned as a variable".into()));
             }
@@ -323,7 +340,7 @@ impl Machine<'_> {
         }
         match a {
             Addr::Var(x) => self.vars[x] = v,
-            Addr::Slot(s) => self.stack[s] = v,
+            Addr::Slot(s) => self.set(s, v)?,
             Addr::Clock(_) => {}
         }
         Ok(())
@@ -400,6 +417,9 @@ impl Machine<'_> {
             Term::Reset(c, e) => {
                 let c = self.clock(c)?;
                 let v = self.eval(e)?;
+                if c >= self.net.clocks.len() {
+                    return Err(self.fault("E0602", format!("unknown clock #{c}")));
+                }
                 // (the upper bound of the zones' constants is checked by the caller)
                 if v < 0 {
                     let n = self.name(Addr::Clock(c));
@@ -419,7 +439,7 @@ impl Machine<'_> {
                     _ => 0,
                 };
                 for v in *lo..=*hi {
-                    self.stack[at] = v;
+                    self.set(at, v)?;
                     let x = self.eval(body)?;
                     acc = match op {
                         BinOp::And => (acc != 0 && x != 0) as i64,
