@@ -133,7 +133,8 @@ fn only_the_first_diagnostics_are_rendered_graphically() {
 /// The UPPAAL models of `tests/uppaal/` (an XTA with its `.q` after a NUL byte, as
 /// the uppaal target takes it) and the STNUs of `tests/stnu/` as seeds: the
 /// hand-written models read without errors and their queries are answered (but for
-/// those read and not answered by design: statistical queries, E0826-E0828).
+/// those read and not answered by design: statistical queries, E0826-E0828; and those
+/// beyond the fuzz target's state budget, E0612).
 #[test]
 fn uppaal_and_stnu_seeds_replay_without_panics() {
     let mut n = 0;
@@ -151,7 +152,9 @@ fn uppaal_and_stnu_seeds_replay_without_panics() {
         };
         let caught = std::panic::catch_unwind(|| run(Target::Uppaal, &data));
         let report = caught.unwrap_or_else(|_| panic!("uppaal panicked on {}", path.display()));
-        let refused = ["E0826", "E0827", "E0828"];
+        // (E0612: a query stopped at the fuzz target's budget of 40 states, which the
+        // larger seeds, such as airlock.xta, need more than)
+        let refused = ["E0826", "E0827", "E0828", "E0612"];
         let only_refused =
             report.codes.iter().filter(|c| c.starts_with('E')).all(|c| refused.contains(&&c[..]));
         assert!(
