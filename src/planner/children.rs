@@ -15,6 +15,7 @@
 //! others (a GOAC mission's bindings have a candidate per token of the target's
 //! value, most never needed).
 
+use super::bounds::Bounds;
 use super::model::Model;
 use super::search::{Choice, Flaw, Node};
 use std::cmp::{Ordering, Reverse};
@@ -110,14 +111,16 @@ impl Frame {
         self.heap.is_empty()
     }
 
-    /// The next consistent child in the order of the keys, `None` when none is left.
-    pub fn next(&mut self, m: &Model) -> Option<Node> {
+    /// The next consistent child in the order of the keys, `None` when none is left; a
+    /// child that cannot meet the goals' windows by `bounds` is pruned.
+    pub fn next(&mut self, m: &Model, bounds: &Bounds) -> Option<Node> {
         while let Some(Reverse(e)) = self.heap.pop() {
             let c = match e.item {
                 Item::Applied(n) => return Some(*n),
                 Item::Pending(c) => c,
             };
             let applied = self.parent.may_apply(m, &c).then(|| self.parent.apply(m, &c)).flatten();
+            let applied = applied.filter(|n| bounds.holds(n));
             let Some(n) = applied else {
                 self.pruned += 1;
                 continue;

@@ -80,6 +80,26 @@ pub const CODES: &[CodeInfo] = &[
                       the lowering follow.",
     },
     CodeInfo {
+        code: "E0910",
+        title: "a goal cannot be met in time (a lower bound from the domain)",
+        explanation: "Before searching, the planner bounds from below when each goal can end in \
+                      the run where nature takes its longest durations, which every dynamically \
+                      controllable plan must survive (without `--uncontrollable` and `<u>` \
+                      values, every value at its shortest). The bound follows the goal's \
+                      synchronizations to a token inside it during which the most timelines \
+                      are known (the GOAC picture's `Camera.TakingPicture`, the robot `At` its \
+                      place, the platine `PointingAt` its angles), the transitions each timeline \
+                      needs to get there from its fact at time 0 or from the goal before (a \
+                      `GoingTo` between two places, held at `PointingAt(0, 0)` by its \
+                      synchronization, so the platine turns back and forth around it), and the \
+                      goals of one timeline one after the other. When the bound passes the \
+                      latest end the goal's window allows (the horizon, its `AT` bounds, the \
+                      observed windows its synchronizations must lie within), no plan exists: \
+                      the message names the goal, the bound and the window. The same bound \
+                      prunes partial plans during the search (docs/planner.md, \"Proofs that no \
+                      plan exists\").",
+    },
+    CodeInfo {
         code: "W0901",
         title: "a parameter constraint is ignored by the planner",
         explanation: "The planner's parameter store keeps equalities, disequalities and orderings \

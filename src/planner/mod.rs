@@ -8,6 +8,7 @@
 //! second, bounded search that ranks resolvers by the slack they leave nature then
 //! looks for a controllable plan with more of it (`Search::more_slack`).
 
+pub mod bounds;
 mod children;
 mod codes;
 pub mod controllability;
@@ -121,8 +122,15 @@ pub fn plan(model: &Model, opts: &mut Options) -> Outcome {
         Some(n) => n,
         None => return Outcome { plan: None, stats, diagnostics: diags },
     };
+    let (bounds, refuted) = bounds::Bounds::new(model, &root);
+    if let Some(d) = refuted {
+        diags.push(d);
+        stats.seconds = started.elapsed().as_secs_f64();
+        return Outcome { plan: None, stats, diagnostics: diags };
+    }
     let mut search = Search {
         model,
+        bounds: &bounds,
         opts,
         stats: &mut stats,
         started,
@@ -389,6 +397,8 @@ fn path_names(m: &Model, sv: usize, c: &Choice) -> String {
 /// The depth-first search with its limits and statistics.
 struct Search<'m, 'o, 'a> {
     model: &'m Model,
+    /// The lower bounds that prune partial plans ([`bounds::Bounds::holds`]).
+    bounds: &'m bounds::Bounds,
     opts: &'o mut Options<'a>,
     stats: &'o mut Stats,
     started: Instant,
@@ -465,7 +475,7 @@ impl Search<'_, '_, '_> {
     }
 
     fn next_child(&mut self, frame: &mut Frame) -> Option<Node> {
-        let child = frame.next(self.model);
+        let child = frame.next(self.model, self.bounds);
         let (pruned, propagations) = frame.take_counts();
         self.stats.pruned += pruned;
         self.stats.propagations += propagations;

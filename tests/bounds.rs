@@ -1,0 +1,134 @@
+//! The planner's lower bounds (`planner::bounds`, E0910): the five GOAC cells without a
+//! controllable plan are refuted before the search with their goal, bound and window, and
+//! the bound refutes no problem of the corpus that plans (every GOAC cell is in
+//! `tests/planner.rs`'s grid test; here every problem of the other PLATINUm families, with
+//! its domain). Both read `$TGAC_CORPUS` and say they were skipped when it is unset.
+
+use std::path::{Path, PathBuf};
+use tgac::diagnostic::{Diagnostic, Severity};
+
+fn corpus() -> Option<PathBuf> {
+    let c = std::env::var("TGAC_CORPUS").ok().map(PathBuf::from);
+    if c.is_none() {
+        eprintln!("skipped: TGAC_CORPUS unset");
+    }
+    c
+}
+
+fn read(p: &Path) -> (String, String) {
+    let bytes = std::fs::read(p).unwrap();
+    (p.display().to_string(), String::from_utf8_lossy(&bytes).into_owned())
+}
+
+/// The first error of planning `domain` and `problem` with one partial plan at most
+/// (the refutation comes before the search; the search stops at once with E0612).
+fn first_error(domain: &Path, problem: &Path, uncontrollable: &[String]) -> Option<Diagnostic> {
+    let (d, p) = (read(domain), read(problem));
+    let prepared = tgac::bench::run::prepare((&d.0, &d.1), (&p.0, &p.1)).ok()?;
+    let mut opts = tgac::planner::Options {
+        uncontrollable: uncontrollable.to_vec(),
+        max_nodes: Some(1),
+        name: "plan".into(),
+        ..Default::default()
+    };
+    let outcome = tgac::planner::plan(&prepared.model, &mut opts);
+    outcome.diagnostics.into_iter().find(|d| d.severity == Severity::Error)
+}
+
+#[test]
+fn the_goac_cells_without_a_plan_are_refuted_with_their_bound_and_window() {
+    let Some(corpus) = corpus() else { return };
+    let goac = corpus.join("platinum/goac");
+    // cell, the goal named, the least end of the last goal, the latest end allowed
+    let table = [
+        ("4p1w20f", "tp4", 400, 390),
+        ("4p2w20f", "tp4", 400, 390),
+        ("4p3w20f", "tp4", 400, 390),
+        ("4p4w20f", "tp4", 400, 390),
+        ("6p4w20f", "tp5", 600, 540),
+    ];
+    let limits = tgac::bench::Limits::default();
+    for (spec, goal, bound, window) in table {
+        let cell = tgac::bench::parse_cells(spec).unwrap()[0];
+        let d = goac.join("dom").join(cell.domain_file());
+        let p = goac.join("prob").join(cell.problem_file());
+        let e = first_error(&d, &p, &limits.uncontrollable).expect(spec);
+        let notes = e.notes.join("\n");
+        assert_eq!(e.code, "E0910", "{spec}: {e:?}");
+        assert!(e.message.contains(&format!("goal `{goal}`")), "{spec}: {}", e.message);
+        assert!(!e.labels.is_empty(), "{spec}: the goal is pointed at");
+        assert!(
+            notes.contains(&format!("the last one ends at {bound} at the earliest")),
+            "{spec}: {notes}"
+        );
+        assert!(notes.contains(&format!("none of them can end after {window}")), "{spec}: {notes}");
+        assert!(notes.contains(&format!("Visible ends by {window}")), "{spec}: {notes}");
+    }
+}
+
+/// The `DOMAIN` name a file declares first (`DOMAIN x {` or `(DOMAIN x)`).
+fn domain_name(text: &str) -> Option<String> {
+    let at = text.find("DOMAIN")?;
+    let rest = text[at + 6..].trim_start();
+    let name: String =
+        rest.chars().take_while(|c| c.is_alphanumeric() || matches!(c, '_' | '-' | '@')).collect();
+    (!name.is_empty()).then_some(name)
+}
+
+/// Every problem of the families with its domain: the domain file of the same name in its
+/// folder, else the first (by name) whose `DOMAIN` the problem names.
+fn family_pairs(root: &Path) -> Vec<(PathBuf, PathBuf)> {
+    let mut out = Vec::new();
+    let mut dirs = vec![root.to_path_buf()];
+    while let Some(dir) = dirs.pop() {
+        let mut files: Vec<PathBuf> =
+            std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().path()).collect();
+        files.sort();
+        dirs.extend(files.iter().filter(|f| f.is_dir()).cloned());
+        let ext = |f: &PathBuf, e: &str| f.extension().is_some_and(|x| x == e);
+        let domains: Vec<(&PathBuf, Option<String>)> =
+            files.iter().filter(|f| ext(f, "ddl")).map(|f| (f, domain_name(&read(f).1))).collect();
+        for p in files.iter().filter(|f| ext(f, "pdl")) {
+            let stem = p.with_extension("ddl");
+            let wanted = domain_name(&read(p).1);
+            let found = domains
+                .iter()
+                .find(|(d, _)| **d == stem)
+                .or_else(|| domains.iter().find(|(_, n)| n.is_some() && *n == wanted));
+            if let Some((d, _)) = found {
+                out.push(((*d).clone(), p.clone()));
+            }
+        }
+    }
+    out
+}
+
+#[test]
+fn the_bound_refutes_no_family_problem_with_its_own_domain() {
+    let Some(corpus) = corpus() else { return };
+    let root = corpus.join("platinum/families");
+    let pairs = family_pairs(&root);
+    assert!(pairs.len() >= 300, "{} pairs", pairs.len());
+    let refuted: Vec<String> = pairs
+        .iter()
+        .filter(|(d, p)| first_error(d, p, &[]).is_some_and(|e| e.code == "E0910"))
+        .map(|(d, p)| format!("{} / {}", d.display(), p.display()))
+        .collect();
+    assert!(refuted.is_empty(), "{refuted:#?}");
+}
+
+/// A problem of more tasks than its domain's horizon holds: europa-rover's 4 samples in
+/// the 2-task domain's 50 s (14 s to the first sample, 16 s more for each next one: 62).
+/// Without the bound the search was exhausted with E0903 after 135,280 partial plans.
+#[test]
+fn four_europa_samples_do_not_fit_the_two_task_horizon() {
+    let Some(corpus) = corpus() else { return };
+    let dir = corpus.join("platinum/families/ijcai16/dom/europa-rover");
+    let e =
+        first_error(&dir.join("europa-rover-2task.ddl"), &dir.join("europa-rover-4task.pdl"), &[])
+            .unwrap();
+    assert_eq!(e.code, "E0910", "{e:?}");
+    let notes = e.notes.join("\n");
+    assert!(notes.contains("the last one ends at 62 at the earliest"), "{notes}");
+    assert!(notes.contains("none of them can end after 50"), "{notes}");
+}
