@@ -23,6 +23,9 @@ pub struct Stage {
     /// `controllable`, `not controllable`, or empty.
     pub verdict: String,
     pub seconds: f64,
+    /// The process's CPU time (user and system) in the stage: on a loaded machine the
+    /// wall time also counts the other processes' turns.
+    pub cpu_seconds: f64,
     /// Peak resident memory of the process after the stage, KiB.
     pub peak_kib: u64,
     /// The stage's size: tokens (plan), points (STNU), symbolic states (zones).
@@ -35,26 +38,29 @@ impl Stage {
             status: Status::Skipped,
             verdict: String::new(),
             seconds: 0.0,
+            cpu_seconds: 0.0,
             peak_kib: 0,
             size: 0,
         }
     }
 
-    fn done(verdict: &str, t0: Instant, size: usize) -> Stage {
+    fn done(verdict: &str, t0: Clock, size: usize) -> Stage {
         Stage {
             status: Status::Done,
             verdict: verdict.into(),
-            seconds: t0.elapsed().as_secs_f64(),
+            seconds: t0.wall.elapsed().as_secs_f64(),
+            cpu_seconds: cpu_seconds() - t0.cpu,
             peak_kib: peak_kib(),
             size,
         }
     }
 
-    fn failed(status: Status, t0: Instant) -> Stage {
+    fn failed(status: Status, t0: Clock) -> Stage {
         Stage {
             status,
             verdict: String::new(),
-            seconds: t0.elapsed().as_secs_f64(),
+            seconds: t0.wall.elapsed().as_secs_f64(),
+            cpu_seconds: cpu_seconds() - t0.cpu,
             peak_kib: peak_kib(),
             size: 0,
         }
@@ -69,10 +75,36 @@ pub struct Row {
     pub plan: Stage,
     /// Partial plans the planner made.
     pub nodes: u64,
+    /// The planner's own statistics: where its time went (the first search's resolvers
+    /// applied, the slack search, the controllability checks).
+    pub planner: planner::Stats,
     pub stnu: Stage,
     pub zones: Stage,
     /// Locations of the paper encoding's automata (0 when not built).
     pub locations: usize,
+}
+
+/// A stage's start: wall time and the process's CPU time.
+#[derive(Clone, Copy)]
+struct Clock {
+    wall: Instant,
+    cpu: f64,
+}
+
+impl Clock {
+    fn now() -> Clock {
+        Clock { wall: Instant::now(), cpu: cpu_seconds() }
+    }
+}
+
+/// The process's user and system CPU time so far (`/proc/self/stat`, in clock ticks of
+/// 1/100 s), 0 where it cannot be read.
+fn cpu_seconds() -> f64 {
+    let Ok(stat) = std::fs::read_to_string("/proc/self/stat") else { return 0.0 };
+    let Some((_, rest)) = stat.rsplit_once(") ") else { return 0.0 };
+    let fields: Vec<&str> = rest.split_whitespace().collect();
+    let tick = |i: usize| fields.get(i).and_then(|f| f.parse::<f64>().ok()).unwrap_or(0.0);
+    (tick(11) + tick(12)) / 100.0
 }
 
 fn peak_kib() -> u64 {
@@ -86,13 +118,14 @@ pub fn run(m: Mission, limits: &Limits, zones: bool) -> Row {
         name: m.name(),
         plan: Stage::skipped(),
         nodes: 0,
+        planner: planner::Stats::default(),
         stnu: Stage::skipped(),
         zones: Stage::skipped(),
         locations: 0,
     };
     let (domain, problem) = (m.domain(), m.problem());
     let names = (format!("{}.ddl", m.name()), format!("{}.pdl", m.name()));
-    let t0 = Instant::now();
+    let t0 = Clock::now();
     let prepared = match prepare((&names.0, &domain), (&names.1, &problem)) {
         Ok(p) => p,
         Err(d) => {
@@ -111,6 +144,7 @@ pub fn run(m: Mission, limits: &Limits, zones: bool) -> Row {
     };
     let outcome = planner::plan(&prepared.model, &mut opts);
     row.nodes = outcome.stats.nodes;
+    row.planner = outcome.stats.clone();
     let Some(planned) = outcome.plan else {
         row.plan = Stage::failed(planning_failure(&outcome.diagnostics), t0);
         return row;
@@ -125,7 +159,7 @@ pub fn run(m: Mission, limits: &Limits, zones: bool) -> Row {
     let Ok(plan) = reread(&planned.plan, (&names.0, &domain)) else {
         row.stnu = Stage::failed(
             Status::Failed("the plan written does not read back".into()),
-            Instant::now(),
+            Clock::now(),
         );
         return row;
     };
@@ -140,7 +174,7 @@ pub fn run(m: Mission, limits: &Limits, zones: bool) -> Row {
 }
 
 fn stnu_stage(domain: &crate::ir::Domain, plan: &crate::ir::Plan, opts: &lower::Options) -> Stage {
-    let t0 = Instant::now();
+    let t0 = Clock::now();
     match crate::stnu::recognise(domain, plan, opts) {
         Ok(rec) => {
             let points = rec.network.points.len();
@@ -160,7 +194,7 @@ fn zone_stage(
     opts: &lower::Options,
     limits: &Limits,
 ) -> (Stage, usize) {
-    let t0 = Instant::now();
+    let t0 = Clock::now();
     let (net, diags) = lower::lower(Some(domain), plan, opts);
     let Some(net) = net else { return (Stage::failed(Status::Failed(first_error(&diags)), t0), 0) };
     let locations = net.stats().locations;
@@ -186,7 +220,7 @@ fn zone_stage(
 /// peak memory, and the stage that took longest.
 pub fn markdown(rows: &[Row]) -> String {
     let mut out = String::from(
-        "| mission | pictures | plan | tokens | nodes | plan s | STNU | points | STNU s | zones | states | zones s | peak MiB | slowest |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
+        "| mission | pictures | plan | tokens | nodes | plan s (CPU) | STNU | points | STNU s (CPU) | zones | states | zones s (CPU) | peak MiB | slowest |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
     );
     for r in rows {
         let peak = [&r.plan, &r.stnu, &r.zones].iter().map(|s| s.peak_kib).max().unwrap_or(0);
@@ -211,6 +245,32 @@ pub fn markdown(rows: &[Row]) -> String {
     out
 }
 
+/// Where the planner's time went, per mission: the first search (resolvers applied,
+/// the rest), the controllability checks, the slack search, and the stage that
+/// dominates the whole (plan + STNU + zones).
+pub fn planner_markdown(rows: &[Row]) -> String {
+    let mut out = String::from(
+        "| mission | nodes (first + slack search) | plan s | first search s | slack search s | applying resolvers s (both searches) | DC checks | DC s | pruned |\n|---|---|---|---|---|---|---|---|---|\n",
+    );
+    for r in rows {
+        let s = &r.planner;
+        out.push_str(&format!(
+            "| {} | {} + {} | {:.3} | {:.3} | {:.3} | {:.3} | {} | {:.3} | {} |\n",
+            r.name,
+            s.nodes - s.slack_nodes,
+            s.slack_nodes,
+            s.seconds,
+            s.seconds - s.slack_seconds,
+            s.slack_seconds,
+            s.apply_seconds,
+            s.dc_checks,
+            s.dc_seconds,
+            s.pruned,
+        ));
+    }
+    out
+}
+
 /// The rows as JSON (one object, `missions`).
 pub fn json(rows: &[Row]) -> String {
     serde_json::json!({ "missions": rows }).to_string() + "\n"
@@ -226,10 +286,18 @@ fn verdict(s: &Stage) -> String {
 }
 
 fn seconds(s: &Stage) -> String {
-    if s.status == Status::Skipped { "–".into() } else { format!("{:.3}", s.seconds) }
+    if s.status == Status::Skipped {
+        "–".into()
+    } else {
+        format!("{:.3} ({:.2})", s.seconds, s.cpu_seconds)
+    }
 }
 
 fn slowest(r: &Row) -> &'static str {
-    let stages = [("plan", r.plan.seconds), ("STNU", r.stnu.seconds), ("zones", r.zones.seconds)];
+    let stages = [
+        ("plan", r.plan.cpu_seconds),
+        ("STNU", r.stnu.cpu_seconds),
+        ("zones", r.zones.cpu_seconds),
+    ];
     stages.iter().max_by(|a, b| a.1.total_cmp(&b.1)).map_or("–", |s| s.0)
 }

@@ -12,6 +12,7 @@ pub mod cells;
 mod codes;
 mod figures;
 pub mod growth;
+pub mod growth_plot;
 mod inputs;
 pub mod missions;
 pub mod paper;

@@ -130,7 +130,8 @@ pub fn run(args: Args, session: &mut Session) {
 }
 
 /// `--missions 5,10,20`: each generated mission stage by stage, the growth table on
-/// stdout; with `-o DIR` also `missions.md`, `missions.json` and each mission's
+/// stdout; with `-o DIR` also `missions.md`, `missions.json`, `missions.svg` (the
+/// growth plot, [`bench::growth_plot`]) and each mission's
 /// domain and problem files (to run them again with `tgac plan`).
 fn bench_missions(spec: &str, args: &Args, limits: &Limits, session: &mut Session) {
     let missions = match bench::missions::parse(spec, args.windows, args.flex) {
@@ -157,11 +158,15 @@ fn bench_missions(spec: &str, args: &Args, limits: &Limits, session: &mut Sessio
         );
         rows.push(row);
     }
-    let md = bench::growth::markdown(&rows);
+    let md = bench::growth::markdown(&rows) + "\n" + &bench::growth::planner_markdown(&rows);
     let json = bench::growth::json(&rows);
     print_stdout(if args.format == BenchFormat::Json { &json } else { &md });
     let Some(dir) = &args.output else { return };
     let mut files = vec![("missions.md".to_string(), md), ("missions.json".to_string(), json)];
+    match bench::growth_plot::growth_svg(&rows) {
+        Ok(svg) => files.push(("missions.svg".to_string(), svg)),
+        Err(d) => session.report([d]),
+    }
     for m in &missions {
         files.push((format!("{}.ddl", m.name()), m.domain()));
         files.push((format!("{}.pdl", m.name()), m.problem()));

@@ -76,6 +76,10 @@ pub struct Stats {
     pub slack_nodes: u64,
     /// Slack gained by it: the plan it found less the first one, 0 when the first is kept.
     pub slack_gained: i64,
+    /// Where the time went: applying resolvers to partial plans (copies, propagation,
+    /// the lower bound's check), and the second search, for slack, as a whole.
+    pub apply_seconds: f64,
+    pub slack_seconds: f64,
     pub seconds: f64,
 }
 
@@ -475,7 +479,9 @@ impl Search<'_, '_, '_> {
     }
 
     fn next_child(&mut self, frame: &mut Frame) -> Option<Node> {
+        let t0 = Instant::now();
         let child = frame.next(self.model, self.bounds);
+        self.stats.apply_seconds += t0.elapsed().as_secs_f64();
         let (pruned, propagations) = frame.take_counts();
         self.stats.pruned += pruned;
         self.stats.propagations += propagations;
@@ -497,7 +503,9 @@ impl Search<'_, '_, '_> {
         self.rank = Rank::SlackFirst;
         self.budget = Some(nodes.saturating_mul(SLACK_SEARCH_BUDGET + 1));
         self.deepest = None;
+        let t0 = Instant::now();
         let second = self.run(root);
+        self.stats.slack_seconds = t0.elapsed().as_secs_f64();
         self.stats.slack_nodes = self.stats.nodes - nodes;
         match second {
             Ok(p) if self.stats.slack > slack => {

@@ -131,16 +131,18 @@ impl Bounds {
     pub fn holds(&self, n: &Node) -> bool {
         let net = n.extremes.first().unwrap_or(&n.stn);
         self.chains.iter().all(|c| {
-            let reps: Vec<usize> = c.goals.iter().map(|g| n.rep(g.token)).collect();
-            let placed: Vec<usize> =
-                (0..c.goals.len()).filter(|&i| n.toks[reps[i]].placed).collect();
-            let unplaced: Vec<usize> = (0..c.goals.len()).filter(|i| !placed.contains(i)).collect();
-            let mut order: Vec<(usize, usize)> = Vec::new();
-            for (pos, &t) in n.seqs[c.sv].iter().enumerate() {
-                if let Some(&i) = placed.iter().find(|&&i| reps[i] == t) {
-                    order.push((pos, i));
+            let mut goal_of: HashMap<usize, usize> = HashMap::with_capacity(c.goals.len());
+            let mut unplaced = Vec::new();
+            for (i, g) in c.goals.iter().enumerate() {
+                let rep = n.rep(g.token);
+                if n.toks[rep].placed {
+                    goal_of.insert(rep, i);
+                } else {
+                    unplaced.push(i);
                 }
             }
+            let order: Vec<usize> =
+                n.seqs[c.sv].iter().filter_map(|t| goal_of.get(t).copied()).collect();
             let via = |a: usize, b: usize| {
                 let through = unplaced.iter().map(|&u| c.step[a][u]).min();
                 let out = unplaced.iter().map(|&u| c.step[u][b]).min();
@@ -151,9 +153,9 @@ impl Bounds {
             };
             let mut at = i64::MIN;
             let mut prev: Option<usize> = None;
-            for &(_, i) in &order {
+            for &i in &order {
                 let g = &c.goals[i];
-                let tok = &n.toks[reps[i]];
+                let tok = &n.toks[n.rep(g.token)];
                 let own = g.head.max(net.bounds(tok.start).lb + g.lead + g.dur);
                 at = match prev {
                     Some(p) => own.max(at + via(p, i)),

@@ -45,14 +45,18 @@ impl Node {
         })
     }
 
-    /// Whether `to − from ∈ bounds` is possible within the points' current windows.
+    /// Whether `to − from ∈ bounds` is possible within the points' current windows, in
+    /// the network and in its copies with nature at its extremes (a constraint that one
+    /// of them excludes makes `apply` fail there).
     fn fits(&self, pc: &crate::ir::PointConstraint, map: &[usize]) -> bool {
-        let (a, b) =
-            (self.stn.bounds(self.point(pc.from, map)), self.stn.bounds(self.point(pc.to, map)));
-        let (Some(aub), Some(bub)) = (a.ub, b.ub) else { return true };
-        let most = bub - a.lb;
-        let least = b.lb - aub;
-        most >= pc.bounds.lb && pc.bounds.ub.is_none_or(|u| least <= u)
+        let (from, to) = (self.point(pc.from, map), self.point(pc.to, map));
+        std::iter::once(&self.stn).chain(&self.extremes).all(|net| {
+            let (a, b) = (net.bounds(from), net.bounds(to));
+            let (Some(aub), Some(bub)) = (a.ub, b.ub) else { return true };
+            let most = bub - a.lb;
+            let least = b.lb - aub;
+            most >= pc.bounds.lb && pc.bounds.ub.is_none_or(|u| least <= u)
+        })
     }
 
     pub fn apply_in_place(&mut self, m: &Model, c: &Choice) -> Result<(), Fail> {
