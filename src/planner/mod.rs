@@ -8,6 +8,7 @@
 //! second, bounded search that ranks resolvers by the slack they leave nature then
 //! looks for a controllable plan with more of it (`Search::more_slack`).
 
+pub mod bounds;
 mod children;
 mod codes;
 pub mod controllability;
@@ -75,6 +76,10 @@ pub struct Stats {
     pub slack_nodes: u64,
     /// Slack gained by it: the plan it found less the first one, 0 when the first is kept.
     pub slack_gained: i64,
+    /// Where the time went: applying resolvers to partial plans (copies, propagation,
+    /// the lower bound's check), and the second search, for slack, as a whole.
+    pub apply_seconds: f64,
+    pub slack_seconds: f64,
     pub seconds: f64,
 }
 
@@ -121,8 +126,15 @@ pub fn plan(model: &Model, opts: &mut Options) -> Outcome {
         Some(n) => n,
         None => return Outcome { plan: None, stats, diagnostics: diags },
     };
+    let (bounds, refuted) = bounds::Bounds::new(model, &root);
+    if let Some(d) = refuted {
+        diags.push(d);
+        stats.seconds = started.elapsed().as_secs_f64();
+        return Outcome { plan: None, stats, diagnostics: diags };
+    }
     let mut search = Search {
         model,
+        bounds: &bounds,
         opts,
         stats: &mut stats,
         started,
@@ -389,6 +401,8 @@ fn path_names(m: &Model, sv: usize, c: &Choice) -> String {
 /// The depth-first search with its limits and statistics.
 struct Search<'m, 'o, 'a> {
     model: &'m Model,
+    /// The lower bounds that prune partial plans ([`bounds::Bounds::holds`]).
+    bounds: &'m bounds::Bounds,
     opts: &'o mut Options<'a>,
     stats: &'o mut Stats,
     started: Instant,
@@ -465,7 +479,9 @@ impl Search<'_, '_, '_> {
     }
 
     fn next_child(&mut self, frame: &mut Frame) -> Option<Node> {
-        let child = frame.next(self.model);
+        let t0 = Instant::now();
+        let child = frame.next(self.model, self.bounds);
+        self.stats.apply_seconds += t0.elapsed().as_secs_f64();
         let (pruned, propagations) = frame.take_counts();
         self.stats.pruned += pruned;
         self.stats.propagations += propagations;
@@ -487,7 +503,9 @@ impl Search<'_, '_, '_> {
         self.rank = Rank::SlackFirst;
         self.budget = Some(nodes.saturating_mul(SLACK_SEARCH_BUDGET + 1));
         self.deepest = None;
+        let t0 = Instant::now();
         let second = self.run(root);
+        self.stats.slack_seconds = t0.elapsed().as_secs_f64();
         self.stats.slack_nodes = self.stats.nodes - nodes;
         match second {
             Ok(p) if self.stats.slack > slack => {
