@@ -460,3 +460,29 @@ fn grid_plans_are_decided_on_the_stnu_path() {
         }
     }
 }
+
+/// `tgac bench --graphml`: networks in the CSTNU Tool's shape written, each solving
+/// to the verdict its row gives; a bad node count is E1118.
+#[test]
+fn bench_graphml_writes_networks_that_solve_to_their_row() {
+    let dir = std::env::temp_dir().join(format!("tgac-bench-graphml-{}", std::process::id()));
+    let out =
+        tgac(&["bench", "--graphml", "40,120", "--format", "json", "-o", dir.to_str().unwrap()]);
+    let v = json_of(&out);
+    let rows = v["graphml"].as_array().unwrap();
+    assert_eq!(rows.len(), 2, "{v}");
+    for (row, nodes) in rows.iter().zip([40, 120]) {
+        assert_eq!(row["nodes"], nodes + 1, "{row}");
+        assert_eq!(row["contingent"], nodes / 10, "{row}");
+        let file = dir.join(format!("{}.stnu", row["name"].as_str().unwrap()));
+        let solved = json_of(&tgac(&["solve", file.to_str().unwrap(), "--format", "json"]));
+        assert_eq!(solved["verdict"].as_str().unwrap().replace('-', " "), row["verdict"], "{row}");
+        assert_eq!(solved["points"], row["nodes"], "{row}");
+        assert!(row["read"]["best"].as_f64().unwrap() > 0.0, "{row}");
+    }
+    assert!(dir.join("graphml.md").is_file());
+    let bad = tgac(&["bench", "--graphml", "40,5"]);
+    assert_eq!(bad.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&bad.stderr);
+    assert!(err.contains("E1118") && err.contains("`5`"), "{err}");
+}

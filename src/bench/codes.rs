@@ -46,6 +46,14 @@ pub const CODES: &[CodeInfo] = &[
                       report it with the cells selected.",
     },
     CodeInfo {
+        code: "E1118",
+        title: "`--graphml` is not a list of node counts",
+        explanation: "`tgac bench --graphml` takes the node counts of the random STNUs to \
+                      generate in the CSTNU Tool's GraphML, separated by commas (`--graphml \
+                      2500,10000`), each from 10 to 100000; a tenth of the nodes end contingent \
+                      links, and `--seed` picks the instance.",
+    },
+    CodeInfo {
         code: "W1100",
         title: "a cell's files are missing: the cell is skipped",
         explanation: "The domain (`GOAC-Domain-PM3-controll{N}_{F}flex.ddl`) or the problem \

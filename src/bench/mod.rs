@@ -10,6 +10,7 @@
 
 pub mod cells;
 mod codes;
+pub mod cstnu;
 mod figures;
 pub mod growth;
 mod inputs;

@@ -77,6 +77,10 @@ pub struct Args {
     /// Solve generated missions on zones too, up to this many pictures.
     #[arg(long, default_value_t = 20, value_name = "N", requires = "missions")]
     pub zones_up_to: u32,
+    /// Random STNUs of these node counts in the CSTNU Tool's GraphML (`2500,10000`):
+    /// reading, checking and reporting timed (docs/stnu.md, "Reading GraphML fast").
+    #[arg(long, value_name = "NODES", conflicts_with_all = ["domain", "cells", "missions"])]
+    pub graphml: Option<String>,
 }
 
 /// The GOAC folders of a corpus: (domains, problems, PLATINUm's grid plans).
@@ -110,6 +114,9 @@ pub fn run(args: Args, session: &mut Session) {
         seed: args.seed,
         uncontrollable: args.uncontrollable.clone(),
     };
+    if let Some(spec) = &args.graphml {
+        return super::bench_graphml::run(spec, &args, session);
+    }
     if let Some(spec) = &args.missions {
         return bench_missions(spec, &args, &limits, session);
     }
@@ -176,7 +183,7 @@ fn print_stdout(text: &str) {
 }
 
 /// Writes `files` (name, text) into `dir`, made if missing, never over `inputs`.
-fn write_files(
+pub(super) fn write_files(
     dir: &Path,
     files: Vec<(String, String)>,
     inputs: &[PathBuf],

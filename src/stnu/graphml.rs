@@ -10,7 +10,9 @@ use super::network::{Link, Network, Requirement, named};
 use crate::diagnostic::Diagnostic;
 use crate::source::{FileId, Span};
 use quick_xml::Reader;
+use quick_xml::events::attributes::Attributes;
 use quick_xml::events::{BytesStart, Event};
+use std::borrow::Cow;
 use std::collections::HashMap;
 
 /// Does `text` look like GraphML?
@@ -25,23 +27,51 @@ pub fn is_graphml(text: &str) -> bool {
     head.trim_start().starts_with('<') && head.contains("<graphml")
 }
 
-struct RawEdge {
-    id: String,
-    from: String,
-    to: String,
-    data: HashMap<String, String>,
+/// The edge data the reader keeps, told by the key's `attr.name` (or its id).
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Field {
+    Type,
+    Value,
+    Other,
+}
+
+fn field_of(name: &str) -> Field {
+    match name {
+        "Type" => Field::Type,
+        "Value" => Field::Value,
+        _ => Field::Other,
+    }
+}
+
+/// An edge as written: every string borrowed from the text unless it held entities.
+struct RawEdge<'a> {
+    id: Cow<'a, str>,
+    from: Cow<'a, str>,
+    to: Cow<'a, str>,
+    ty: Option<Cow<'a, str>>,
+    value: Option<Cow<'a, str>>,
     at: Span,
 }
 
-/// Reads an STNU; errors are E0702 at the offending element.
+/// What the reader has seen so far.
+#[derive(Default)]
+struct Scan<'a> {
+    /// Key ids and the field each names.
+    keys: Vec<(Cow<'a, str>, Field)>,
+    name: Option<Cow<'a, str>>,
+    nodes: Vec<Cow<'a, str>>,
+    edges: Vec<RawEdge<'a>>,
+    /// The field of the `<data>` being read, inside an edge.
+    data: Option<Field>,
+    in_edge: bool,
+}
+
+/// Reads an STNU; errors are E0702 at the offending element. One pass of quick-xml's
+/// borrowed events over `text`: attribute values and data text are slices of `text`
+/// (copied only when they hold entities), edges are resolved once every node is known.
 pub fn read(file: FileId, text: &str) -> Result<Network, Diagnostic> {
     let mut reader = Reader::from_str(text);
-    let mut keys: HashMap<String, String> = HashMap::new();
-    let mut nodes: Vec<String> = Vec::new();
-    let mut edges: Vec<RawEdge> = Vec::new();
-    let mut name = String::new();
-    let mut data_key: Option<String> = None;
-    let mut in_edge = false;
+    let mut scan = Scan::default();
     loop {
         let pos = reader.buffer_position() as u32;
         let ev = reader.read_event().map_err(|e| {
@@ -51,116 +81,169 @@ pub fn read(file: FileId, text: &str) -> Result<Network, Diagnostic> {
         let end = reader.buffer_position() as u32;
         let at = Span { file, start: pos.min(end), end };
         match ev {
-            Event::Start(e) | Event::Empty(e) => {
-                let a = attrs(&e, at)?;
-                let get = |k: &str| a.get(k).cloned().unwrap_or_default();
-                match e.name().as_ref() {
-                    "key" => {
-                        let id = get("id");
-                        let n = a.get("attr.name").cloned().unwrap_or_else(|| id.clone());
-                        keys.insert(id, n);
-                    }
-                    "graph" if name.is_empty() => name = get("id"),
-                    "node" => nodes.push(get("id")),
-                    "edge" => {
-                        edges.push(RawEdge {
-                            id: get("id"),
-                            from: get("source"),
-                            to: get("target"),
-                            data: HashMap::new(),
-                            at,
-                        });
-                        in_edge = matches!(ev_kind(&e, text, at), Kind::Open);
-                    }
-                    "data" => {
-                        let k = get("key");
-                        data_key = Some(keys.get(&k).cloned().unwrap_or(k));
-                    }
-                    _ => {}
-                }
-            }
+            Event::Start(e) => scan.element(&e, tag(text, at, false), at, true)?,
+            Event::Empty(e) => scan.element(&e, tag(text, at, true), at, false)?,
             Event::Text(t) => {
-                if let (Some(k), true, Some(last)) = (&data_key, in_edge, edges.last_mut()) {
-                    let s = t.xml_content(quick_xml::XmlVersion::Implicit1_0).trim().to_string();
-                    last.data.entry(k.clone()).or_default().push_str(&s);
+                if let (Some(f), true) = (scan.data, scan.in_edge) {
+                    let raw = &text[at.start as usize..at.end as usize];
+                    let piece = if raw.contains('\r') {
+                        match t.xml_content(quick_xml::XmlVersion::Implicit1_0) {
+                            Cow::Owned(s) => Cow::Owned(s.trim().to_string()),
+                            Cow::Borrowed(b) => Cow::Borrowed(b.trim()),
+                        }
+                    } else {
+                        Cow::Borrowed(raw.trim())
+                    };
+                    scan.data_text(f, piece);
                 }
             }
             Event::End(e) => match e.name().as_ref() {
-                "data" => data_key = None,
-                "edge" => in_edge = false,
+                "data" => scan.data = None,
+                "edge" => scan.in_edge = false,
                 _ => {}
             },
             Event::Eof => break,
             _ => {}
         }
     }
-    build(file, name, nodes, edges)
+    build(file, scan)
 }
 
-enum Kind {
-    Open,
-    Empty,
-}
-
-/// `<edge .../>` has no data; `<edge ...>` may.
-fn ev_kind(_e: &BytesStart, text: &str, at: Span) -> Kind {
+/// The text of a start or empty tag between `<` and `>` (without the `/` of an empty
+/// one): what quick-xml's attribute iterator reads, borrowed from the file.
+fn tag(text: &str, at: Span, empty: bool) -> &str {
     let s = &text[at.start as usize..at.end as usize];
-    if s.trim_end().ends_with("/>") { Kind::Empty } else { Kind::Open }
+    let s = s.trim_end().strip_suffix('>').unwrap_or(s);
+    let s = if empty { s.strip_suffix('/').unwrap_or(s) } else { s };
+    s.trim_start().strip_prefix('<').unwrap_or(s)
+}
+
+impl<'a> Scan<'a> {
+    fn element(
+        &mut self,
+        e: &BytesStart,
+        tag: &'a str,
+        at: Span,
+        open: bool,
+    ) -> Result<(), Diagnostic> {
+        let name = e.name();
+        let (mut id, mut source, mut target, mut attr_name, mut key) =
+            (None, None, None, None, None);
+        for a in Attributes::new(tag, name.as_ref().len()) {
+            let a =
+                a.map_err(|err| bad(at.file, at.start, at.end, format!("bad attribute: {err}")))?;
+            let slot = match a.key.as_ref() {
+                "id" => &mut id,
+                "source" => &mut source,
+                "target" => &mut target,
+                "attr.name" => &mut attr_name,
+                "key" => &mut key,
+                _ => &mut None,
+            };
+            let v = a.normalized_value(quick_xml::XmlVersion::Implicit1_0).map_err(|err| {
+                bad(at.file, at.start, at.end, format!("bad attribute value: {err}"))
+            })?;
+            *slot = Some(v);
+        }
+        let or_empty = |v: Option<Cow<'a, str>>| v.unwrap_or(Cow::Borrowed(""));
+        match name.as_ref() {
+            "key" => {
+                let id = or_empty(id);
+                let field = field_of(attr_name.as_deref().unwrap_or(&id));
+                self.keys.retain(|(k, _)| *k != id);
+                self.keys.push((id, field));
+            }
+            "graph" if self.name.is_none() => {
+                self.name = Some(or_empty(id)).filter(|n| !n.is_empty())
+            }
+            "node" => self.nodes.push(or_empty(id)),
+            "edge" => {
+                self.edges.push(RawEdge {
+                    id: or_empty(id),
+                    from: or_empty(source),
+                    to: or_empty(target),
+                    ty: None,
+                    value: None,
+                    at,
+                });
+                self.in_edge = open;
+            }
+            "data" => {
+                let k = or_empty(key);
+                let declared = self.keys.iter().find(|(id, _)| *id == k).map(|(_, f)| *f);
+                self.data = Some(declared.unwrap_or_else(|| field_of(&k)));
+            }
+            _ => {}
+        }
+        Ok(())
+    }
+
+    /// A piece of a `<data>`'s text in an edge (comments split the text in pieces).
+    fn data_text(&mut self, field: Field, piece: Cow<'a, str>) {
+        let Some(edge) = self.edges.last_mut() else { return };
+        let slot = match field {
+            Field::Type => &mut edge.ty,
+            Field::Value => &mut edge.value,
+            Field::Other => return,
+        };
+        match slot {
+            None => *slot = Some(piece),
+            Some(s) => s.to_mut().push_str(&piece),
+        }
+    }
 }
 
 fn bad(file: FileId, start: u32, end: u32, msg: String) -> Diagnostic {
     Diagnostic::error("E0702", msg).at(Span { file, start, end: end.max(start) }, "here")
 }
 
-fn attrs(e: &BytesStart, at: Span) -> Result<HashMap<String, String>, Diagnostic> {
-    let mut out = HashMap::new();
-    for a in e.attributes() {
-        let a = a.map_err(|err| bad(at.file, at.start, at.end, format!("bad attribute: {err}")))?;
-        let k = a.key.as_ref().to_string();
-        let v = a
-            .normalized_value(quick_xml::XmlVersion::Implicit1_0)
-            .map_err(|err| bad(at.file, at.start, at.end, format!("bad attribute value: {err}")))?;
-        out.insert(k, v.into_owned());
-    }
-    Ok(out)
-}
-
-fn build(
-    file: FileId,
-    name: String,
-    nodes: Vec<String>,
-    edges: Vec<RawEdge>,
-) -> Result<Network, Diagnostic> {
-    let mut net = Network::new(name);
-    let mut index: HashMap<String, usize> = HashMap::new();
-    index.insert("Z".into(), 0);
-    for n in nodes {
-        if !index.contains_key(&n) {
-            index.insert(n.clone(), net.add_point(n));
+fn build(file: FileId, scan: Scan) -> Result<Network, Diagnostic> {
+    let mut net = Network::new(scan.name.map(Cow::into_owned).unwrap_or_default());
+    let mut index: HashMap<&str, usize> = HashMap::with_capacity(scan.nodes.len() + 1);
+    index.insert("Z", 0);
+    net.points.reserve(scan.nodes.len());
+    for n in &scan.nodes {
+        if !index.contains_key(n.as_ref()) {
+            index.insert(n, net.add_point(n.as_ref()));
         }
     }
-    let mut contingent: HashMap<(usize, usize), (i64, Span, String)> = HashMap::new();
-    for e in &edges {
+    net.requirements.reserve(scan.edges.len());
+    let mut contingent: HashMap<(usize, usize), (i64, Span, &str)> = HashMap::new();
+    for e in &scan.edges {
         let err = |msg: String| bad(file, e.at.start, e.at.end, msg);
         let point = |n: &str| {
             index.get(n).copied().ok_or_else(|| err(format!("edge `{}` names no node `{n}`", e.id)))
         };
         let (from, to) = (point(&e.from)?, point(&e.to)?);
-        let value = e.data.get("Value").map(String::as_str).unwrap_or("");
-        let ty = e.data.get("Type").map(String::as_str).unwrap_or("requirement");
+        let value = e.value.as_deref().unwrap_or("");
+        let ty = e.ty.as_deref().unwrap_or("requirement");
         let w: i64 = value
             .parse()
             .map_err(|_| err(format!("edge `{}` has Value `{value}`, not an integer", e.id)))?;
-        match ty.to_ascii_lowercase().as_str() {
-            "requirement" | "normal" | "derived" | "internal" => net
-                .requirements
-                .push(Requirement { from, to, weight: w, origin: named(format!("edge {}", e.id)) }),
-            "contingent" => {
-                contingent.insert((from, to), (w, e.at, e.id.clone()));
-            }
-            other => return Err(err(format!("edge `{}` has Type `{other}`", e.id))),
+        if is(ty, &["requirement", "normal", "derived", "internal"]) {
+            let origin = named(format!("edge {}", e.id));
+            net.requirements.push(Requirement { from, to, weight: w, origin });
+        } else if is(ty, &["contingent"]) {
+            contingent.insert((from, to), (w, e.at, &e.id));
+        } else {
+            return Err(err(format!("edge `{}` has Type `{}`", e.id, ty.to_ascii_lowercase())));
         }
     }
+    links(file, &contingent, &mut net)?;
+    net.validate().map_err(|m| Diagnostic::error("E0703", m))?;
+    Ok(net)
+}
+
+fn is(ty: &str, names: &[&str]) -> bool {
+    names.iter().any(|n| ty.eq_ignore_ascii_case(n))
+}
+
+/// The contingent links: each edge with a non-negative value and its companion back.
+fn links(
+    file: FileId,
+    contingent: &HashMap<(usize, usize), (i64, Span, &str)>,
+    net: &mut Network,
+) -> Result<(), Diagnostic> {
     let mut pairs: Vec<_> = contingent.iter().filter(|(_, (w, ..))| *w >= 0).collect();
     pairs.sort_by_key(|(k, _)| **k);
     for (&(a, c), (u, at, id)) in pairs {
@@ -186,8 +269,7 @@ fn build(
             "a contingent edge has a negative value in both directions or no companion",
         ));
     }
-    net.validate().map_err(|m| Diagnostic::error("E0703", m))?;
-    Ok(net)
+    Ok(())
 }
 
 fn esc(s: &str) -> String {
@@ -268,4 +350,119 @@ fn node_ids(net: &Network) -> Vec<String> {
             id
         })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const HEAD: &str = "<?xml version=\"1.0\"?><graphml><key id=\"t\" for=\"edge\" attr.name=\"Type\"/><key id=\"Value\" for=\"edge\"/><graph id=\"g\">";
+
+    fn doc(body: &str) -> String {
+        format!("{HEAD}<node id=\"Z\"/><node id=\"A\"/><node id=\"C\"/>{body}</graph></graphml>")
+    }
+
+    /// Each refusal of the reader: its code, its message, and the text its label
+    /// points at (empty: no label).
+    #[test]
+    fn every_refusal_keeps_its_code_message_and_place() {
+        let cases: &[(&str, &str, &str, &str)] = &[
+            (
+                "<edge id=\"e\" source=\"A\" target=\"C\"><data key=\"Value\">x1</data></edge>",
+                "E0702",
+                "edge `e` has Value `x1`, not an integer",
+                "<edge id=\"e\" source=\"A\" target=\"C\">",
+            ),
+            (
+                "<edge id=\"e\" source=\"A\" target=\"C\"/>",
+                "E0702",
+                "edge `e` has Value ``, not an integer",
+                "<edge id=\"e\" source=\"A\" target=\"C\"/>",
+            ),
+            (
+                "<edge id=\"e\" source=\"A\" target=\"Q\"><data key=\"Value\">1</data></edge>",
+                "E0702",
+                "edge `e` names no node `Q`",
+                "<edge id=\"e\" source=\"A\" target=\"Q\">",
+            ),
+            (
+                "<edge id=\"e\" source=\"A\" target=\"C\"><data key=\"t\">odd</data><data key=\"Value\">1</data></edge>",
+                "E0702",
+                "edge `e` has Type `odd`",
+                "<edge id=\"e\" source=\"A\" target=\"C\">",
+            ),
+            (
+                "<edge id=\"e\" source=\"A\" target=\"C\"><data key=\"t\">contingent</data><data key=\"Value\">5</data></edge>",
+                "E0702",
+                "contingent edge `e` has no companion edge from its target back",
+                "<edge id=\"e\" source=\"A\" target=\"C\">",
+            ),
+            (
+                "<edge id=\"e\" source=\"A\" target=\"C\"><data key=\"t\">contingent</data><data key=\"Value\">-5</data></edge><edge id=\"f\" source=\"C\" target=\"A\"><data key=\"t\">contingent</data><data key=\"Value\">-1</data></edge>",
+                "E0702",
+                "a contingent edge has a negative value in both directions or no companion",
+                "",
+            ),
+            (
+                "<edge id=\"e\" source=\"A\" target=\"C\"><data key=\"t\">contingent</data><data key=\"Value\">1</data></edge><edge id=\"f\" source=\"C\" target=\"A\"><data key=\"t\">contingent</data><data key=\"Value\">-5</data></edge>",
+                "E0703",
+                "contingent link `contingent link e/f` has bounds [5, 1]: they need 0 ≤ l ≤ u",
+                "",
+            ),
+            (
+                "<edge id=\"e\" source=\"A\" target=\"C\" bad></edge>",
+                "E0702",
+                "bad attribute: position 37: attribute key must be directly followed by `=` or space",
+                "<edge id=\"e\" source=\"A\" target=\"C\" bad>",
+            ),
+            (
+                "<edge id=\"e&bogus;\" source=\"A\" target=\"C\"/>",
+                "E0702",
+                "bad attribute value: ",
+                "<edge id=\"e&bogus;\" source=\"A\" target=\"C\"/>",
+            ),
+            (
+                "<edge id=\"e\" source=\"A\" target=\"C\"></node>",
+                "E0702",
+                "not well-formed XML: ",
+                "</node>",
+            ),
+        ];
+        for &(body, code, msg, at) in cases {
+            let text = doc(body);
+            let d = read(FileId(0), &text).expect_err(body);
+            assert_eq!(d.code, code, "{body}: {}", d.message);
+            assert!(d.message.starts_with(msg), "{body}: `{}`", d.message);
+            let shown =
+                d.labels.first().map_or("", |l| &text[l.span.start as usize..l.span.end as usize]);
+            assert_eq!(shown, at, "{body}");
+        }
+    }
+
+    /// What is read: keys by `attr.name` or id, Type case-insensitive and by default
+    /// `requirement`, text split by comments joined, nodes named twice once, `Z` first.
+    #[test]
+    fn networks_read_as_written() {
+        let text = doc(
+            "<node id=\"A\"/><edge id=\"r\" source=\"A\" target=\"C\"><data key=\"Value\"> 1<!-- c -->2 </data></edge>\
+             <edge id=\"n\" source=\"C\" target=\"Z\"><data key=\"t\">Normal</data><data key=\"Value\">-3</data></edge>\
+             <edge id=\"k\" source=\"Z\" target=\"A\"><data key=\"t\">contingent</data><data key=\"Value\">4</data></edge>\
+             <edge id=\"j\" source=\"A\" target=\"Z\"><data key=\"t\">CONTINGENT</data><data key=\"Value\">-2</data></edge>",
+        );
+        let net = read(FileId(0), &text).unwrap();
+        assert_eq!(net.name, "g");
+        assert_eq!(net.points, ["Z", "A", "C"]);
+        let reqs: Vec<_> = net
+            .requirements
+            .iter()
+            .map(|r| (r.from, r.to, r.weight, r.origin.what.as_str()))
+            .collect();
+        assert_eq!(reqs, [(1, 2, 12, "edge r"), (2, 0, -3, "edge n")]);
+        let links: Vec<_> = net
+            .links
+            .iter()
+            .map(|l| (l.activation, l.contingent, l.lower, l.upper, l.origin.what.as_str()))
+            .collect();
+        assert_eq!(links, [(0, 1, 2, 4, "contingent link k/j")]);
+    }
 }
