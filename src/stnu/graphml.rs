@@ -32,6 +32,7 @@ pub fn is_graphml(text: &str) -> bool {
 enum Field {
     Type,
     Value,
+    LabeledValue,
     Other,
 }
 
@@ -39,6 +40,7 @@ fn field_of(name: &str) -> Field {
     match name {
         "Type" => Field::Type,
         "Value" => Field::Value,
+        "LabeledValue" => Field::LabeledValue,
         _ => Field::Other,
     }
 }
@@ -50,6 +52,7 @@ struct RawEdge<'a> {
     to: Cow<'a, str>,
     ty: Option<Cow<'a, str>>,
     value: Option<Cow<'a, str>>,
+    labeled: Option<Cow<'a, str>>,
     at: Span,
 }
 
@@ -164,6 +167,7 @@ impl<'a> Scan<'a> {
                     to: or_empty(target),
                     ty: None,
                     value: None,
+                    labeled: None,
                     at,
                 });
                 self.in_edge = open;
@@ -184,6 +188,7 @@ impl<'a> Scan<'a> {
         let slot = match field {
             Field::Type => &mut edge.ty,
             Field::Value => &mut edge.value,
+            Field::LabeledValue => &mut edge.labeled,
             Field::Other => return,
         };
         match slot {
@@ -197,6 +202,33 @@ fn bad(file: FileId, start: u32, end: u32, msg: String) -> Diagnostic {
     Diagnostic::error("E0702", msg).at(Span { file, start, end: end.max(start) }, "here")
 }
 
+/// A contingent edge as read: its `Value`, its case value (`LC(C):l` on `A→C`,
+/// `UC(C):−u` on `C→A`, as the CSTNU Tool writes them), or both.
+struct Half<'a> {
+    value: Option<i64>,
+    case: Option<Case<'a>>,
+    at: Span,
+    id: &'a str,
+}
+
+/// `LC(node):w` (`upper` false) or `UC(node):w`.
+#[derive(Clone, Copy)]
+struct Case<'a> {
+    upper: bool,
+    node: &'a str,
+    weight: i64,
+}
+
+fn case_value(s: &str) -> Option<Case<'_>> {
+    let upper = match s.get(..3)? {
+        "LC(" => false,
+        "UC(" => true,
+        _ => return None,
+    };
+    let (node, w) = s[3..].split_once("):")?;
+    Some(Case { upper, node: node.trim(), weight: w.trim().parse().ok()? })
+}
+
 fn build(file: FileId, scan: Scan) -> Result<Network, Diagnostic> {
     let mut net = Network::new(scan.name.map(Cow::into_owned).unwrap_or_default());
     let mut index: HashMap<&str, usize> = HashMap::with_capacity(scan.nodes.len() + 1);
@@ -208,23 +240,41 @@ fn build(file: FileId, scan: Scan) -> Result<Network, Diagnostic> {
         }
     }
     net.requirements.reserve(scan.edges.len());
-    let mut contingent: HashMap<(usize, usize), (i64, Span, &str)> = HashMap::new();
+    let mut contingent: HashMap<(usize, usize), Half> = HashMap::new();
     for e in &scan.edges {
         let err = |msg: String| bad(file, e.at.start, e.at.end, msg);
         let point = |n: &str| {
             index.get(n).copied().ok_or_else(|| err(format!("edge `{}` names no node `{n}`", e.id)))
         };
         let (from, to) = (point(&e.from)?, point(&e.to)?);
-        let value = e.value.as_deref().unwrap_or("");
+        let case = match e.labeled.as_deref() {
+            None | Some("") => None,
+            Some(s) => Some(case_value(s).ok_or_else(|| {
+                err(format!(
+                    "edge `{}` has LabeledValue `{s}`, not `LC(node):integer` or `UC(node):integer`",
+                    e.id
+                ))
+            })?),
+        };
+        let value =
+            match e.value.as_deref() {
+                None if case.is_some() => None,
+                v => {
+                    let v = v.unwrap_or("");
+                    Some(v.parse::<i64>().map_err(|_| {
+                        err(format!("edge `{}` has Value `{v}`, not an integer", e.id))
+                    })?)
+                }
+            };
         let ty = e.ty.as_deref().unwrap_or("requirement");
-        let w: i64 = value
-            .parse()
-            .map_err(|_| err(format!("edge `{}` has Value `{value}`, not an integer", e.id)))?;
         if is(ty, &["requirement", "normal", "derived", "internal"]) {
-            let origin = named(format!("edge {}", e.id));
-            net.requirements.push(Requirement { from, to, weight: w, origin });
+            // An edge with a case value alone is a wait a check derived: implied.
+            if let Some(weight) = value {
+                let origin = named(format!("edge {}", e.id));
+                net.requirements.push(Requirement { from, to, weight, origin });
+            }
         } else if is(ty, &["contingent"]) {
-            contingent.insert((from, to), (w, e.at, &e.id));
+            contingent.insert((from, to), Half { value, case, at: e.at, id: &e.id });
         } else {
             return Err(err(format!("edge `{}` has Type `{}`", e.id, ty.to_ascii_lowercase())));
         }
@@ -238,29 +288,41 @@ fn is(ty: &str, names: &[&str]) -> bool {
     names.iter().any(|n| ty.eq_ignore_ascii_case(n))
 }
 
-/// The contingent links: each edge with a non-negative value and its companion back.
+/// Is `h` the `A→C` edge of its link: a non-negative Value, or a lower-case value alone?
+fn forward(h: &Half) -> bool {
+    match (h.value, h.case) {
+        (Some(w), _) => w >= 0,
+        (None, Some(c)) => !c.upper,
+        (None, None) => false,
+    }
+}
+
+/// The contingent links: each `A→C` edge with its companion `C→A`; the upper bound is
+/// the Value of `A→C` or minus the `UC(C)` value of `C→A`, the lower bound minus the
+/// Value of `C→A` or the `LC(C)` value of `A→C` (equal when both are given).
 fn links(
     file: FileId,
-    contingent: &HashMap<(usize, usize), (i64, Span, &str)>,
+    contingent: &HashMap<(usize, usize), Half>,
     net: &mut Network,
 ) -> Result<(), Diagnostic> {
-    let mut pairs: Vec<_> = contingent.iter().filter(|(_, (w, ..))| *w >= 0).collect();
+    let mut pairs: Vec<_> = contingent.iter().filter(|(_, h)| forward(h)).collect();
     pairs.sort_by_key(|(k, _)| **k);
-    for (&(a, c), (u, at, id)) in pairs {
-        let Some((minus_l, _, back)) = contingent.get(&(c, a)) else {
-            return Err(bad(
-                file,
-                at.start,
-                at.end,
+    for (&(a, c), fwd) in pairs {
+        let err = |at: Span, msg: String| bad(file, at.start, at.end, msg);
+        let Some(back) = contingent.get(&(c, a)) else {
+            let id = fwd.id;
+            return Err(err(
+                fwd.at,
                 format!("contingent edge `{id}` has no companion edge from its target back"),
             ));
         };
+        let (upper, lower) = bounds(fwd, back, &net.points[c]).map_err(|(at, m)| err(at, m))?;
         net.links.push(Link {
             activation: a,
             contingent: c,
-            lower: -minus_l,
-            upper: *u,
-            origin: named(format!("contingent link {id}/{back}")),
+            lower,
+            upper,
+            origin: named(format!("contingent link {}/{}", fwd.id, back.id)),
         });
     }
     if contingent.len() != 2 * net.links.len() {
@@ -270,6 +332,47 @@ fn links(
         ));
     }
     Ok(())
+}
+
+/// `(upper, lower)` of the link `fwd` (`A→C`) and `back` (`C→A`) write, `c` naming C.
+fn bounds(fwd: &Half, back: &Half, c: &str) -> Result<(i64, i64), (Span, String)> {
+    let case = |h: &Half, upper: bool| -> Result<Option<i64>, (Span, String)> {
+        match h.case {
+            None => Ok(None),
+            Some(k) if k.upper == upper && k.node == c => Ok(Some(k.weight)),
+            Some(k) => {
+                let want = if upper { "UC" } else { "LC" };
+                let got = if k.upper { "UC" } else { "LC" };
+                Err((
+                    h.at,
+                    format!(
+                        "contingent edge `{}` has the case value {got}({}): its link's is {want}({c})",
+                        h.id, k.node
+                    ),
+                ))
+            }
+        }
+    };
+    let one = |a: Option<i64>, b: Option<i64>, what: &str| match (a, b) {
+        (Some(x), Some(y)) if x != y => Err((
+            fwd.at,
+            format!(
+                "contingent link `{}/{}` has two {what} bounds, {x} and {y} (its Value and its case value)",
+                fwd.id, back.id
+            ),
+        )),
+        (Some(x), _) | (None, Some(x)) => Ok(x),
+        (None, None) => Err((
+            fwd.at,
+            format!(
+                "contingent link `{}/{}` has no {what} bound: give a Value or a case value",
+                fwd.id, back.id
+            ),
+        )),
+    };
+    let upper = one(fwd.value, case(back, true)?.map(|w| -w), "upper")?;
+    let lower = one(back.value.map(|w| -w), case(fwd, false)?, "lower")?;
+    Ok((upper, lower))
 }
 
 fn esc(s: &str) -> String {
@@ -358,6 +461,25 @@ mod tests {
 
     const HEAD: &str = "<?xml version=\"1.0\"?><graphml><key id=\"t\" for=\"edge\" attr.name=\"Type\"/><key id=\"Value\" for=\"edge\"/><graph id=\"g\">";
 
+    const E: &str = "<edge id=\"e\" source=\"A\" target=\"C\">";
+    const F: &str = "<edge id=\"f\" source=\"C\" target=\"A\">";
+
+    /// The link A→C as the CSTNU Tool writes it: case values (`LC(C):l` on A→C,
+    /// `UC(C):−u` on C→A) and Values, each left out when empty.
+    fn lv(lc: &str, fwd: &str, uc: &str, back: &str) -> String {
+        let data = |k: &str, v: &str| {
+            if v.is_empty() { String::new() } else { format!("<data key=\"{k}\">{v}</data>") }
+        };
+        let ty = "<data key=\"t\">contingent</data>";
+        format!(
+            "{E}{ty}{}{}</edge>{F}{ty}{}{}</edge>",
+            data("LabeledValue", lc),
+            data("Value", fwd),
+            data("LabeledValue", uc),
+            data("Value", back)
+        )
+    }
+
     fn doc(body: &str) -> String {
         format!("{HEAD}<node id=\"Z\"/><node id=\"A\"/><node id=\"C\"/>{body}</graph></graphml>")
     }
@@ -428,9 +550,34 @@ mod tests {
                 "</node>",
             ),
         ];
-        for &(body, code, msg, at) in cases {
-            let text = doc(body);
-            let d = read(FileId(0), &text).expect_err(body);
+        let labeled = [
+            (
+                lv("LC(C):2", "", "UC(A):-5", ""),
+                "contingent edge `f` has the case value UC(A): its link's is UC(C)",
+                F,
+            ),
+            (
+                lv("LC(C):2", "4", "UC(C):-5", ""),
+                "contingent link `e/f` has two upper bounds, 4 and 5 (its Value and its case value)",
+                E,
+            ),
+            (
+                lv("LC(C):2", "", "", "-2"),
+                "contingent link `e/f` has no upper bound: give a Value or a case value",
+                E,
+            ),
+            (
+                lv("LC(C)=2", "", "UC(C):-5", ""),
+                "edge `e` has LabeledValue `LC(C)=2`, not `LC(node):integer` or `UC(node):integer`",
+                E,
+            ),
+        ];
+        let all = cases.iter().map(|&(b, c, m, a)| (b.to_string(), c, m, a));
+        for (body, code, msg, at) in
+            all.chain(labeled.into_iter().map(|(b, m, a)| (b, "E0702", m, a)))
+        {
+            let text = doc(&body);
+            let d = read(FileId(0), &text).expect_err(&body);
             assert_eq!(d.code, code, "{body}: {}", d.message);
             assert!(d.message.starts_with(msg), "{body}: `{}`", d.message);
             let shown =
@@ -464,5 +611,28 @@ mod tests {
             .map(|l| (l.activation, l.contingent, l.lower, l.upper, l.origin.what.as_str()))
             .collect();
         assert_eq!(links, [(0, 1, 2, 4, "contingent link k/j")]);
+    }
+
+    /// The CSTNU Tool's contingent links: case values alone, Values alone, both
+    /// (equal), or mixed; a requirement edge with a case value alone (a wait a check
+    /// derived) is left out.
+    #[test]
+    fn case_values_give_the_link_bounds() {
+        let wait = "<edge id=\"w\" source=\"A\" target=\"Z\"><data key=\"LabeledValue\">UC(C):-3</data></edge>";
+        let forms = [
+            ("LC(C):2", "", "UC(C):-5", ""),
+            ("", "5", "", "-2"),
+            ("LC(C):2", "5", "UC(C):-5", "-2"),
+            ("", "5", "UC(C):-5", "-2"),
+        ];
+        for (lc, fwd, uc, back) in forms {
+            let text = doc(&format!("{}{wait}", lv(lc, fwd, uc, back)));
+            let net = read(FileId(0), &text)
+                .unwrap_or_else(|d| panic!("{lc} {fwd} {uc} {back}: {}", d.message));
+            let links: Vec<_> =
+                net.links.iter().map(|l| (l.activation, l.contingent, l.lower, l.upper)).collect();
+            assert_eq!(links, [(1, 2, 2, 5)], "{lc} {fwd} {uc} {back}");
+            assert!(net.requirements.is_empty(), "{lc} {fwd} {uc} {back}");
+        }
     }
 }
