@@ -1,7 +1,8 @@
 //! The STNU path: Morris 2014 on random STNUs of 100, 1,000 and 2,500 points
 //! (chains of contingent links among them), the grid plans of the corpus (from
 //! `TGAC_GRID`, a directory of grid plans, else `$TGAC_CORPUS/platinum/plans/grid`),
-//! and the dispatcher: one decision per event over whole executions.
+//! the dispatcher: one decision per event over whole executions, and reading the
+//! CSTNU Tool's GraphML (networks of its generator's shape, 250 and 2,500 nodes).
 
 #[path = "../tests/builders/mod.rs"]
 mod builders;
@@ -201,6 +202,22 @@ fn bench(c: &mut Criterion) {
                 },
                 criterion::BatchSize::SmallInput,
             )
+        });
+    }
+    g.finish();
+    graphml(c);
+}
+
+/// Reading the CSTNU Tool's GraphML: networks of its lane-network shape
+/// (`tgac bench --graphml`), the text to the network.
+fn graphml(c: &mut Criterion) {
+    let mut g = c.benchmark_group("stnu graphml read");
+    g.sample_size(20);
+    for n in [250, 2500] {
+        let inst = tgac::bench::cstnu::generate(n, n / 10, 0).expect("generated");
+        eprintln!("graphml {n}: {} edges, {} KiB", inst.edges, inst.text.len() / 1024);
+        g.bench_with_input(BenchmarkId::from_parameter(n), &inst.text, |b, text| {
+            b.iter(|| stnu::graphml::read(tgac::source::FileId(0), black_box(text)).expect("read"))
         });
     }
     g.finish();

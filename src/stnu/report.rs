@@ -19,6 +19,22 @@ pub fn controller_text(net: &Network, d: &Dispatchable) -> String {
         net.points.len(),
         net.links.len()
     );
+    // Each point's lines, in the order of the edges and of the waits: one pass over each.
+    let mut lines: Vec<Vec<String>> = vec![Vec::new(); d.points.max(net.points.len())];
+    let shown = |p: usize| p != Network::ZERO && p < d.points && link_of[p].is_none();
+    for &(f, t, w) in &d.edges {
+        if f != t && shown(f) {
+            lines[f].push(format!("  not before {}{}\n", name(t), offset(-w)));
+        }
+        if f != t && shown(t) {
+            lines[t].push(format!("  not after {}{}\n", name(f), offset(w)));
+        }
+    }
+    for wt in d.waits.iter().filter(|w| shown(w.point)) {
+        let (a, c, ..) = d.links[wt.link];
+        let line = format!("  wait for {} or until {}{}\n", name(c), name(a), offset(wt.delay));
+        lines[wt.point].push(line);
+    }
     for (p, link) in link_of.iter().enumerate().take(d.points) {
         if let Some(k) = *link {
             let l = &net.links[k];
@@ -37,18 +53,7 @@ pub fn controller_text(net: &Network, d: &Dispatchable) -> String {
             continue;
         }
         out += &format!("{}: the controller's\n", name(p));
-        for &(f, t, w) in &d.edges {
-            if f == p && t != p {
-                out += &format!("  not before {}{}\n", name(t), offset(-w));
-            }
-            if t == p && f != p {
-                out += &format!("  not after {}{}\n", name(f), offset(w));
-            }
-        }
-        for wt in d.waits.iter().filter(|w| w.point == p) {
-            let (a, c, ..) = d.links[wt.link];
-            out += &format!("  wait for {} or until {}{}\n", name(c), name(a), offset(wt.delay));
-        }
+        lines[p].iter().for_each(|l| out += l);
     }
     out
 }

@@ -100,13 +100,25 @@ fn decide(args: &Args, net: &Network, session: &mut Session) -> Option<ExitCode>
     let result = stnu::check(net);
     let seconds = t0.elapsed().as_secs_f64();
     let peak = crate::solver::game::memory_kib("VmHWM:");
-    let (verdict, text, json) = match &result {
-        Check::Controllable(d) => {
-            (Verdict::Controllable, stnu::controller_text(net, d), stnu::controller_json(net, d))
-        }
-        Check::NotControllable(c) => {
-            (Verdict::NotControllable, stnu::nature_text(net, c), stnu::nature_json(net, c))
-        }
+    let verdict = match &result {
+        Check::Controllable(_) => Verdict::Controllable,
+        Check::NotControllable(_) => Verdict::NotControllable,
+    };
+    // The evidence in words and as JSON, each made only when it is shown or written:
+    // a controller's text of a large network is megabytes.
+    let human = args.format == Format::Human;
+    let to_file_json = args.strategy.is_some() && args.strategy_json();
+    let need_text = (human && args.explain) || (args.strategy.is_some() && !to_file_json);
+    let need_json = (!human && (args.strategy.is_some() || args.explain)) || to_file_json;
+    let text = match &result {
+        _ if !need_text => String::new(),
+        Check::Controllable(d) => stnu::controller_text(net, d),
+        Check::NotControllable(c) => stnu::nature_text(net, c),
+    };
+    let json = match &result {
+        _ if !need_json => serde_json::Value::Null,
+        Check::Controllable(d) => stnu::controller_json(net, d),
+        Check::NotControllable(c) => stnu::nature_json(net, c),
     };
     super::verdicts::note(verdict);
     if let Some(path) = &args.strategy {
