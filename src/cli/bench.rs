@@ -115,7 +115,10 @@ pub fn run(args: Args, session: &mut Session) {
         uncontrollable: args.uncontrollable.clone(),
     };
     if let Some(spec) = &args.graphml {
-        return super::bench_graphml::run(spec, &args, session);
+        let json = args.format == BenchFormat::Json;
+        let opts =
+            super::bench_graphml::Options { seed: args.seed, json, output: args.output.as_deref() };
+        return super::bench_graphml::run(spec, &opts, session);
     }
     if let Some(spec) = &args.missions {
         return bench_missions(spec, &args, &limits, session);
@@ -183,7 +186,7 @@ fn print_stdout(text: &str) {
 }
 
 /// Writes `files` (name, text) into `dir`, made if missing, never over `inputs`.
-pub(super) fn write_files(
+fn write_files(
     dir: &Path,
     files: Vec<(String, String)>,
     inputs: &[PathBuf],

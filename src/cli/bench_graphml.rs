@@ -5,13 +5,13 @@
 //! (`stnu_2500n_250c_0.stnu`, to give to `tgac solve`) and `graphml.md`,
 //! `graphml.json` are written there.
 
-use super::bench::{Args, BenchFormat};
 use super::session::Session;
 use crate::bench::cstnu;
 use crate::diagnostic::Diagnostic;
 use crate::source::FileId;
 use crate::stnu::{self, Check};
 use serde::Serialize;
+use std::path::Path;
 use std::time::Instant;
 
 const ROUNDS: usize = 10;
@@ -39,7 +39,14 @@ struct Row {
     report: Times,
 }
 
-pub fn run(spec: &str, args: &Args, session: &mut Session) {
+/// What `tgac bench` passes on: the seed, JSON or Markdown on stdout, `-o DIR`.
+pub struct Options<'a> {
+    pub seed: u64,
+    pub json: bool,
+    pub output: Option<&'a Path>,
+}
+
+pub fn run(spec: &str, args: &Options, session: &mut Session) {
     let sizes = match parse(spec) {
         Ok(s) => s,
         Err(why) => {
@@ -79,13 +86,22 @@ pub fn run(spec: &str, args: &Args, session: &mut Session) {
         + "\n";
     {
         use std::io::Write;
-        let text = if args.format == BenchFormat::Json { &json } else { &md };
+        let text = if args.json { &json } else { &md };
         let _ = std::io::stdout().lock().write_all(text.as_bytes());
     }
-    let Some(dir) = &args.output else { return };
+    let Some(dir) = args.output else { return };
     files.push(("graphml.md".into(), md));
     files.push(("graphml.json".into(), json));
-    super::bench::write_files(dir, files, &[], session);
+    if let Err(e) = std::fs::create_dir_all(dir) {
+        let d = Diagnostic::error("E0002", format!("cannot create `{}`: {e}", dir.display()));
+        session.report([d]);
+        return;
+    }
+    for (name, body) in files {
+        if let Err(d) = super::io::write_atomic(&dir.join(name), body.as_bytes(), &[]) {
+            session.report([d]);
+        }
+    }
 }
 
 /// `2500,10000`: node counts from 10 to 100,000.
