@@ -25,7 +25,6 @@ from pathlib import Path
 
 from downward.reports.absolute import AbsoluteReport
 from downward.reports.scatter import ScatterPlotReport
-from lab import tools
 from lab.environments import LocalEnvironment, SlurmEnvironment, TetralithEnvironment
 from lab.experiment import Experiment
 from lab.parser import Parser
