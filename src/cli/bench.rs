@@ -77,6 +77,10 @@ pub struct Args {
     /// Solve generated missions on zones too, up to this many pictures.
     #[arg(long, default_value_t = 20, value_name = "N", requires = "missions")]
     pub zones_up_to: u32,
+    /// Random STNUs of these node counts in the CSTNU Tool's GraphML (`2500,10000`):
+    /// reading, checking and reporting timed (docs/stnu.md, "Reading GraphML fast").
+    #[arg(long, value_name = "NODES", conflicts_with_all = ["domain", "cells", "missions"])]
+    pub graphml: Option<String>,
 }
 
 /// The GOAC folders of a corpus: (domains, problems, PLATINUm's grid plans).
@@ -110,6 +114,12 @@ pub fn run(args: Args, session: &mut Session) {
         seed: args.seed,
         uncontrollable: args.uncontrollable.clone(),
     };
+    if let Some(spec) = &args.graphml {
+        let json = args.format == BenchFormat::Json;
+        let opts =
+            super::bench_graphml::Options { seed: args.seed, json, output: args.output.as_deref() };
+        return super::bench_graphml::run(spec, &opts, session);
+    }
     if let Some(spec) = &args.missions {
         return bench_missions(spec, &args, &limits, session);
     }
