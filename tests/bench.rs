@@ -159,6 +159,10 @@ fn generated_missions_grow_stage_by_stage() {
         "1,3",
         "--windows",
         "2",
+        // The stages' limit is far above their time even in a debug build on a loaded
+        // machine: the verdicts below must not depend on the load.
+        "--timeout",
+        "600",
         "--format",
         "json",
         "-o",
