@@ -283,7 +283,10 @@ fn run_solve(case: &Case, args: &[&str], verdict: &str) -> Result<(), String> {
 
 /// Runs the `tgac` binary as a user would: `check` for one file, `build` for two.
 fn run_cli(case: &Case, expect: Expect) -> Result<(), String> {
-    let out_dir = std::env::temp_dir().join(format!("tgac-corpus-{}", std::process::id()));
+    // One directory per case: the cases run in parallel, and each removes its own.
+    static NEXT: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+    let n = NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let out_dir = std::env::temp_dir().join(format!("tgac-corpus-{}-{n}", std::process::id()));
     let mut cmd = std::process::Command::new(env!("CARGO_BIN_EXE_tgac"));
     cmd.args(["--error-format", "json"]);
     match case.files.as_slice() {
