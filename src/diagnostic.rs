@@ -21,10 +21,13 @@
 //! | E08xx / W08xx | uppaal (UPPAAL-TIGA XML and XTA models) |
 
 use crate::source::{SourceMap, Span};
+use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 use std::cell::OnceCell;
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
+#[derive(
+    Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize, JsonSchema,
+)]
 #[serde(rename_all = "lowercase")]
 pub enum Severity {
     Error,
@@ -65,7 +68,8 @@ pub struct Diagnostic {
 }
 
 /// A fix that a tool can apply: replace the text of `span` by `replacement`.
-#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
 pub struct Suggestion {
     pub span: Span,
     pub replacement: String,
@@ -175,21 +179,76 @@ pub fn has_errors(diags: &[Diagnostic]) -> bool {
     diags.iter().any(Diagnostic::is_error)
 }
 
-/// Renders diagnostics as JSON lines (one object per diagnostic), with file names
-/// and 1-based line/column added to every label.
+/// One line of the JSON rendering (`--error-format json`, what `tgac check` and every
+/// command print for their diagnostics): the diagnostic, each label with its file's
+/// name and 1-based line and column. `tgac schema check` prints its schema.
+#[derive(Serialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct JsonLine {
+    pub code: String,
+    pub severity: Severity,
+    pub message: String,
+    pub labels: Vec<JsonLabel>,
+    #[serde(skip_serializing_if = "Option::is_none", default)]
+    pub help: Option<String>,
+    #[serde(skip_serializing_if = "Vec::is_empty", default)]
+    pub notes: Vec<String>,
+    /// Machine-applicable fixes: replace the bytes of `span` by `replacement`.
+    #[serde(skip_serializing_if = "Vec::is_empty", default)]
+    pub suggestions: Vec<Suggestion>,
+}
+
+/// A label of a [`JsonLine`].
+#[derive(Serialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct JsonLabel {
+    /// Byte range in the file (`file` is its index in the run's files).
+    pub span: Span,
+    pub message: String,
+    pub primary: bool,
+    /// The file's name as given.
+    #[serde(rename = "file")]
+    pub file_name: String,
+    pub line: usize,
+    pub column: usize,
+}
+
+impl JsonLine {
+    pub fn of(d: &Diagnostic, sources: &SourceMap) -> JsonLine {
+        let labels = d
+            .labels
+            .iter()
+            .map(|l| {
+                let file = sources.get(l.span.file);
+                let (line, column) = file.line_col(l.span.start as usize);
+                JsonLabel {
+                    span: l.span,
+                    message: l.message.clone(),
+                    primary: l.primary,
+                    file_name: file.name.clone(),
+                    line,
+                    column,
+                }
+            })
+            .collect();
+        JsonLine {
+            code: d.code.clone(),
+            severity: d.severity,
+            message: d.message.clone(),
+            labels,
+            help: d.help.clone(),
+            notes: d.notes.clone(),
+            suggestions: d.suggestions.clone(),
+        }
+    }
+}
+
+/// Renders diagnostics as JSON lines (one [`JsonLine`] per diagnostic, keys in
+/// alphabetical order).
 pub fn render_json(diags: &[Diagnostic], sources: &SourceMap) -> String {
     let mut out = String::new();
     for d in diags {
-        let mut v = serde_json::to_value(d).expect("diagnostics serialise");
-        if let Some(labels) = v.get_mut("labels").and_then(|l| l.as_array_mut()) {
-            for (json, label) in labels.iter_mut().zip(&d.labels) {
-                let file = sources.get(label.span.file);
-                let (line, col) = file.line_col(label.span.start as usize);
-                json["file"] = file.name.clone().into();
-                json["line"] = line.into();
-                json["column"] = col.into();
-            }
-        }
+        let v = serde_json::to_value(JsonLine::of(d, sources)).expect("diagnostics serialise");
         out.push_str(&v.to_string());
         out.push('\n');
     }

@@ -248,6 +248,25 @@ fn schemas_validate_real_outputs() {
         let errors: Vec<String> = validator.iter_errors(&value).map(|e| e.to_string()).collect();
         assert!(errors.is_empty(), "{args:?}: {errors:?}\n{text}");
     }
+    // check: every line of `--error-format json` (errors with labels, help and a
+    // suggestion; warnings; a clean run prints none)
+    let schema: serde_json::Value =
+        serde_json::from_slice(&tgac(&["schema", "check"]).stdout).unwrap();
+    let validator = jsonschema::validator_for(&schema).expect("a valid schema");
+    let typo = dir.join("typo.ddl");
+    let text = std::fs::read_to_string(root().join("examples/rover/rover.ddl")).unwrap();
+    std::fs::write(&typo, text.replacen("MovingTo(?pan2", "MovingToo(?pan2", 1)).unwrap();
+    let out = tgac(&["--error-format", "json", "check", &s(&typo)]);
+    let lines = String::from_utf8_lossy(&out.stderr).into_owned();
+    assert!(lines.contains("\"suggestions\"") && lines.contains("\"line\""), "{lines}");
+    for line in lines.lines() {
+        let value: serde_json::Value = serde_json::from_str(line).unwrap();
+        let errors: Vec<String> = validator.iter_errors(&value).map(|e| e.to_string()).collect();
+        assert!(errors.is_empty(), "{errors:?}\n{line}");
+    }
+    let mut value: serde_json::Value = serde_json::from_str(lines.lines().next().unwrap()).unwrap();
+    value["labels"][0]["extra"] = 1.into();
+    assert!(!jsonschema::is_valid(&schema, &value));
     // the schema is strict: an output with a field it does not know fails
     let schema: serde_json::Value =
         serde_json::from_slice(&tgac(&["schema", "simulate"]).stdout).unwrap();

@@ -1,6 +1,7 @@
 //! `tgac schema COMMAND`: prints the JSON Schema (schemars, draft 2020-12) of the
 //! command's `--format json` output, made from the very types it serializes
-//! ([`super::outputs`], [`crate::bench::report::Report`]).
+//! ([`super::outputs`], [`crate::bench::report::Report`], and for `check` the
+//! diagnostics' JSON lines, [`crate::diagnostic::JsonLine`]).
 
 #[derive(clap::Args, Debug)]
 pub struct Args {
@@ -22,6 +23,9 @@ pub enum Described {
     Bench,
     /// `execute --trace FILE` (the run's record).
     Execute,
+    /// `check --error-format json`, and every command's diagnostics in that form (one
+    /// JSON object per line).
+    Check,
 }
 
 /// The schema of `command`'s output, as JSON text.
@@ -32,6 +36,7 @@ pub fn schema_of(command: Described) -> String {
         Described::Simulate => schemars::schema_for!(super::outputs::SimulateOutput),
         Described::Bench => schemars::schema_for!(crate::bench::report::Report),
         Described::Execute => schemars::schema_for!(super::outputs::ExecuteRecord),
+        Described::Check => schemars::schema_for!(crate::diagnostic::JsonLine),
     };
     serde_json::to_string_pretty(&schema).unwrap_or_default()
 }
