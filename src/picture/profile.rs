@@ -2,6 +2,7 @@
 //! (`plan::profiles`): a band per resource timeline with the step function of its
 //! highest usage or level (and, for a consumable resource, its lowest level) over
 //! nature's durations, and its limits (the capacity, or `min` and `max`) as dashed lines.
+//! Each step is labelled with its level where the step is wide enough for the number.
 
 use super::geometry::{self, Rect, text_box};
 use crate::ir::ResourceKind;
@@ -92,5 +93,46 @@ pub fn band(
             texts.push(Text { text, rect: r, size: NOTE_FONT, name: false });
         }
     }
+    for (steps, above) in [(&p.high, true), (&p.low, false)] {
+        for t in level_texts(steps, axis, &vy, above, &rect) {
+            if room(&t.rect) && !texts.iter().any(|u| u.rect.overlaps(&t.rect)) {
+                texts.push(t);
+            }
+        }
+    }
     (ProfileBand { rect, high: line(&p.high), low: line(&p.low), limits }, texts)
+}
+
+/// The level of each step that changes it, centred over (for the lowest level, under) its
+/// segment where the segment is wider than the number, on the other side where the band
+/// has no room.
+fn level_texts(
+    steps: &[Step],
+    axis: &Axis,
+    vy: &dyn Fn(i64) -> f64,
+    above: bool,
+    band: &Rect,
+) -> Vec<Text> {
+    let mut out = Vec::new();
+    let mut before = None;
+    for s in steps {
+        if before == Some(s.value) {
+            continue;
+        }
+        before = Some(s.value);
+        let (a, b) = (axis.x(s.from as f64), axis.x(s.to as f64));
+        let text = s.value.to_string();
+        let probe = text_box(&text, NOTE_FONT, 0.0, 0.0);
+        if probe.w + 4.0 > b - a {
+            continue;
+        }
+        let h = NOTE_FONT * geometry::LINE;
+        let (over, under) = (vy(s.value) - h - 1.0, vy(s.value) + 1.0);
+        let fits_over = over >= band.y;
+        let fits_under = under + h <= band.bottom();
+        let y = if (above && fits_over) || !fits_under { over } else { under };
+        let rect = text_box(&text, NOTE_FONT, (a + b - probe.w) / 2.0, y);
+        out.push(Text { text, rect, size: NOTE_FONT, name: false });
+    }
+    out
 }

@@ -320,3 +320,20 @@ fn no_arrow_crosses_a_relations_name() {
         }
     }
 }
+
+#[test]
+fn each_wide_step_of_a_band_is_labelled_with_its_level() {
+    let l = layout(&not_dc(), &GanttOptions { profiles: profiles(), ..GanttOptions::default() });
+    let within = |b: &crate::picture::ProfileBand| -> Vec<&str> {
+        let inside = l.labels.iter().filter(|t| b.rect.contains(&t.rect) && t.size < 12.0);
+        inside.map(|t| t.text.as_str()).collect()
+    };
+    // the plan ends at 4: the usage's last step (0 from 5) lies past the axis
+    assert_eq!(within(&l.profiles[0]), ["7", "14"], "the usage band's levels");
+    assert_eq!(within(&l.profiles[1]), ["10", "5", "-3"], "the tank's highest, then lowest");
+    for (b, t) in l.profiles.iter().flat_map(|b| l.labels.iter().map(move |t| (b, t))) {
+        if t.rect.overlaps(&b.rect) {
+            assert!(b.rect.contains(&t.rect), "`{}` lies across its band's edge", t.text);
+        }
+    }
+}
