@@ -66,41 +66,25 @@ fn the_goac_cells_without_a_plan_are_refuted_with_their_bound_and_window() {
     }
 }
 
-/// The `DOMAIN` name a file declares first (`DOMAIN x {` or `(DOMAIN x)`).
-fn domain_name(text: &str) -> Option<String> {
-    let at = text.find("DOMAIN")?;
-    let rest = text[at + 6..].trim_start();
-    let name: String =
-        rest.chars().take_while(|c| c.is_alphanumeric() || matches!(c, '_' | '-' | '@')).collect();
-    (!name.is_empty()).then_some(name)
-}
-
-/// Every problem of the families with its domain: the domain file of the same name in its
-/// folder, else the first (by name) whose `DOMAIN` the problem names.
+/// Every problem of the families with the domain written for it, as `tgac bench
+/// --families` pairs them (`bench::family_pairs`: its folder, the DOMAIN name it gives,
+/// then the file names).
 fn family_pairs(root: &Path) -> Vec<(PathBuf, PathBuf)> {
-    let mut out = Vec::new();
+    use tgac::bench::family_pairs::{Entry, pair, unit_of};
+    let mut entries = Vec::new();
     let mut dirs = vec![root.to_path_buf()];
     while let Some(dir) = dirs.pop() {
         let mut files: Vec<PathBuf> =
             std::fs::read_dir(&dir).unwrap().map(|e| e.unwrap().path()).collect();
         files.sort();
         dirs.extend(files.iter().filter(|f| f.is_dir()).cloned());
-        let ext = |f: &PathBuf, e: &str| f.extension().is_some_and(|x| x == e);
-        let domains: Vec<(&PathBuf, Option<String>)> =
-            files.iter().filter(|f| ext(f, "ddl")).map(|f| (f, domain_name(&read(f).1))).collect();
-        for p in files.iter().filter(|f| ext(f, "pdl")) {
-            let stem = p.with_extension("ddl");
-            let wanted = domain_name(&read(p).1);
-            let found = domains
-                .iter()
-                .find(|(d, _)| **d == stem)
-                .or_else(|| domains.iter().find(|(_, n)| n.is_some() && *n == wanted));
-            if let Some((d, _)) = found {
-                out.push(((*d).clone(), p.clone()));
-            }
+        for f in files.iter().filter(|f| f.extension().is_some_and(|x| x == "ddl" || x == "pdl")) {
+            let path = f.strip_prefix(root).unwrap().to_string_lossy().replace('\\', "/");
+            entries.push(Entry { path, unit: unit_of(&read(f).1) });
         }
     }
-    out
+    let pairs = pair(&entries).into_iter();
+    pairs.filter_map(|p| Some((root.join(p.domain?), root.join(p.problem)))).collect()
 }
 
 #[test]
