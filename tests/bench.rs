@@ -3,6 +3,8 @@
 //! (a bad `--cells`, a corpus without the grid), each with its code; and the
 //! readable strategy of `tgac solve --explain` ("end it when ..." per token).
 
+mod support;
+
 use std::path::PathBuf;
 use std::process::Command;
 
@@ -66,10 +68,8 @@ fn the_rover_example_benches_end_to_end() {
 
 #[test]
 fn the_first_goac_cell_benches_beside_the_paper() {
-    let Ok(corpus) = std::env::var("TGAC_CORPUS") else {
-        eprintln!("skipped: TGAC_CORPUS is unset");
-        return;
-    };
+    let Some(corpus) = support::corpus("the GOAC cell 1p1w0f") else { return };
+    let corpus = corpus.to_string_lossy();
     let (rc, csv, err) = tgac(&[
         "bench", "--corpus", &corpus, "--cells", "1p1w0f", "--runs", "2", "--format", "csv",
     ]);

@@ -4,15 +4,13 @@
 //! `tests/planner.rs`'s grid test; here every problem of the other PLATINUm families, with
 //! its domain). Both read `$TGAC_CORPUS` and say they were skipped when it is unset.
 
+mod support;
+
 use std::path::{Path, PathBuf};
 use tgac::diagnostic::{Diagnostic, Severity};
 
 fn corpus() -> Option<PathBuf> {
-    let c = std::env::var("TGAC_CORPUS").ok().map(PathBuf::from);
-    if c.is_none() {
-        eprintln!("skipped: TGAC_CORPUS unset");
-    }
-    c
+    support::corpus("the corpus problems")
 }
 
 fn read(p: &Path) -> (String, String) {

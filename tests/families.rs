@@ -3,15 +3,13 @@
 //! out): the rows' shape in JSON and Markdown, and the known verdicts. Needs
 //! `TGAC_CORPUS`; says it was skipped otherwise. And a folder without problems (E1131).
 
+mod support;
+
 use std::path::PathBuf;
 use std::process::Command;
 
 fn family(name: &str) -> Option<PathBuf> {
-    let Some(corpus) = std::env::var_os("TGAC_CORPUS") else {
-        eprintln!("skipped: TGAC_CORPUS is unset (the shared corpus holds PLATINUm's families)");
-        return None;
-    };
-    Some(PathBuf::from(corpus).join("platinum/families").join(name))
+    Some(support::corpus("PLATINUm's families")?.join("platinum/families").join(name))
 }
 
 fn bench(dir: &PathBuf, args: &[&str]) -> String {

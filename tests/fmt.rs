@@ -7,6 +7,8 @@
 //! and the corpus keeps its comments, formats idempotently and reads back to the
 //! same plan with the same diagnostics.
 
+mod support;
+
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -36,9 +38,8 @@ fn groups() -> (BTreeMap<PathBuf, Vec<(PathBuf, String)>>, usize) {
     let mut files = Vec::new();
     walk(&Path::new(ROOT).join("examples"), &mut files);
     walk(&Path::new(ROOT).join("tests/ui"), &mut files);
-    match std::env::var("TGAC_CORPUS") {
-        Ok(c) => walk(Path::new(&c), &mut files),
-        Err(_) => println!("corpus part skipped: TGAC_CORPUS unset"),
+    if let Some(c) = support::corpus("the corpus part") {
+        walk(&c, &mut files);
     }
     files.sort();
     let mut groups: BTreeMap<PathBuf, Vec<(PathBuf, String)>> = BTreeMap::new();
@@ -200,9 +201,8 @@ fn platinum_plans() -> Vec<(PathBuf, String)> {
     let mut files = Vec::new();
     walk(&Path::new(ROOT).join("examples"), &mut files);
     walk(&Path::new(ROOT).join("tests"), &mut files);
-    match std::env::var("TGAC_CORPUS") {
-        Ok(c) => walk(Path::new(&c), &mut files),
-        Err(_) => println!("corpus part skipped: TGAC_CORPUS unset"),
+    if let Some(c) = support::corpus("the corpus part") {
+        walk(&c, &mut files);
     }
     files.sort();
     files

@@ -1,6 +1,8 @@
 //! The lowering: the paper encoding on hand-built IR (the STNU pair, a small rover
 //! plan), and the plan2tiga encoding against the translator's own `.xta` outputs.
 
+mod support;
+
 mod builders;
 mod syncs;
 
@@ -16,13 +18,7 @@ fn paper(d: &tgac::ir::Domain, p: &tgac::ir::Plan) -> Network {
 }
 
 fn corpus() -> Option<std::path::PathBuf> {
-    match std::env::var_os("TGAC_CORPUS") {
-        Some(c) => Some(std::path::PathBuf::from(c)),
-        None => {
-            println!("skipped: TGAC_CORPUS unset");
-            None
-        }
-    }
+    support::corpus("the corpus plans")
 }
 
 fn plan2tiga_xta(p: &tgac::ir::Plan) -> String {

@@ -1,6 +1,8 @@
 //! `tgac lsp` driven as an editor drives it: the built binary spawned, JSON-RPC
 //! messages with `Content-Length` headers over its stdin and stdout.
 
+mod support;
+
 use serde_json::{Value, json};
 use std::io::{BufRead, BufReader, Write};
 use std::path::{Path, PathBuf};
@@ -204,7 +206,7 @@ fn domains() -> Vec<Domain<'static>> {
                 hover_says: "MEETS (transitions to): MovingTo",
             });
         }
-        Err(_) => eprintln!("GOAC domain case skipped: TGAC_CORPUS is unset"),
+        Err(_) => drop(support::corpus("the GOAC domain case")),
     }
     cases
 }
@@ -442,7 +444,7 @@ fn platinum_cases() -> Vec<PlatinumCase> {
             timeline: "Platine {",
             component_line: "COMPONENT Platine",
         }),
-        Err(_) => eprintln!("corpus PLATINUm plan case skipped: TGAC_CORPUS is unset"),
+        Err(_) => drop(support::corpus("the corpus PLATINUm plan case")),
     }
     cases
 }

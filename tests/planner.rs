@@ -7,6 +7,8 @@
 //! STNU that the STNU path solves (the zone solver, with a line `// solve: auto`); `--timeout`
 //! ends cleanly with E0613.
 
+mod support;
+
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -266,10 +268,7 @@ fn the_rover_plan_checks_and_reads_back_the_same_in_both_syntaxes() {
 /// with.
 #[test]
 fn every_goac_cell_plans_or_is_refused_with_its_reason() {
-    let Ok(corpus) = std::env::var("TGAC_CORPUS") else {
-        eprintln!("skipped: TGAC_CORPUS unset");
-        return;
-    };
+    let Some(corpus) = support::corpus("the GOAC grid") else { return };
     let goac = Path::new(&corpus).join("platinum/goac");
     let table = std::fs::read_to_string(Path::new(ROOT).join("tests/planner/grid.txt")).unwrap();
     let limits = tgac::bench::Limits::default();

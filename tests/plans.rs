@@ -7,6 +7,8 @@
 //! - every plan of the corpus (`TGAC_CORPUS`) is read, round-tripped and checked;
 //! - snapshots of rendered diagnostics and of the PLAN unit writer.
 
+mod support;
+
 use std::path::{Path, PathBuf};
 use tgac::diagnostic::{Diagnostic, render_terminal};
 use tgac::ir::stn::Stn;
@@ -329,13 +331,7 @@ fn every_code_of_plans_and_stn_is_tested() {
 // ---------------------------------------------------------------- corpus
 
 fn corpus() -> Option<PathBuf> {
-    match std::env::var_os("TGAC_CORPUS") {
-        Some(c) => Some(PathBuf::from(c).join("platinum/plans")),
-        None => {
-            eprintln!("skipped: TGAC_CORPUS unset");
-            None
-        }
-    }
+    support::corpus("the corpus plans").map(|c| c.join("platinum/plans"))
 }
 
 fn corpus_plans(root: &Path) -> Vec<PathBuf> {

@@ -6,6 +6,8 @@
 //!   `<!-- expect: CODE -->` inside it says what must come out;
 //! - every `examples/stnu/*.plan` says `// expect: VERDICT`; both paths must give it.
 
+mod support;
+
 mod builders;
 use builders::*;
 use rand::{RngExt, SeedableRng};
@@ -421,10 +423,7 @@ const GRID: &[(&str, bool)] = &[
 /// verdict; the 1-picture 10 s cell (not controllable) with the zone solver's verdict too.
 #[test]
 fn grid_plans_are_decided_on_the_stnu_path() {
-    let Some(corpus) = std::env::var_os("TGAC_CORPUS").map(PathBuf::from) else {
-        println!("skipped: TGAC_CORPUS unset");
-        return;
-    };
+    let Some(corpus) = support::corpus("the grid plans") else { return };
     let opts = Options {
         uncontrollable: "GoingTo,MovingTo,Camera.TakingPicture,Communicating"
             .split(',')

@@ -4,6 +4,8 @@
 //! network tgac exports (examples, and corpus plans with `TGAC_CORPUS`), the layouts
 //! PLATINUm's executive reads, and the command line.
 
+mod support;
+
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use tgac::solver::{self, Decision, Options, Verdict};
@@ -399,10 +401,7 @@ fn exported_examples_read_back_equal() {
 
 #[test]
 fn exported_corpus_plans_read_back_equal() {
-    let Ok(corpus) = std::env::var("TGAC_CORPUS") else {
-        println!("skipped: TGAC_CORPUS unset");
-        return;
-    };
+    let Some(corpus) = support::corpus("the exported corpus plans") else { return };
     let plans = Path::new(&corpus).join("platinum/plans");
     let mut files: Vec<PathBuf> = std::fs::read_dir(plans.join("examples"))
         .unwrap()
@@ -457,10 +456,7 @@ fn platinum_executive_layouts() {
     assert!(lines[at + 3..].iter().any(|l| l.starts_with("Strategy to win:")));
     assert!(lines.iter().any(|l| l.starts_with("State: ( ") && l.ends_with(" ) ")));
     // The XTA of a plan: nature's resets one a line after the `-u->` line.
-    let Ok(corpus) = std::env::var("TGAC_CORPUS") else {
-        println!("skipped (the plan part): TGAC_CORPUS unset");
-        return;
-    };
+    let Some(corpus) = support::corpus("the plan part") else { return };
     let plan = Path::new(&corpus).join("platinum/plans/examples/observation.plan");
     let (code, _, err) = tgac(&[
         "build",
