@@ -3,10 +3,9 @@
 
 use super::fold::fold;
 use super::interpreter::{Exec, FrameRef};
-use super::types::{Place, R, Scope, Shape, Sym};
+use super::types::{Place, R, Shape, Sym};
 use crate::ta::{self, Expr};
 use crate::uppaal::ast::{self, Dim, Expr as E, Init, Sp, Stmt};
-use std::collections::HashMap;
 use std::rc::Rc;
 
 const MAX_STEPS: usize = 100_000;
@@ -215,24 +214,7 @@ impl Exec<'_> {
                 let shape = self.struct_type(ty)?.expect("a struct");
                 for v in vars {
                     let mut shape = (*shape).clone();
-                    for d in v.dims.iter().rev() {
-                        let n = match d {
-                            Dim::Size(e) => match fold(self.rv(e)?) {
-                                Expr::Int(k) if k > 0 => k as usize,
-                                _ => {
-                                    return Err(self.err(
-                                        "E0811",
-                                        e.span(),
-                                        "a local array needs a constant size",
-                                        "size",
-                                    ));
-                                }
-                            },
-                            Dim::Type(t) => {
-                                let (lo, hi) = self.range(t, t.span)?;
-                                (hi - lo + 1) as usize
-                            }
-                        };
+                    for n in self.local_sizes(&v.dims)?.into_iter().rev() {
                         shape = Shape::Arr(n, Box::new(shape));
                     }
                     let init = self.struct_init(&shape, v.init.as_ref(), v.span)?;
@@ -242,34 +224,7 @@ impl Exec<'_> {
             }
             Stmt::Local { ty, vars } => {
                 for v in vars {
-                    let sizes = match &v.dims[..] {
-                        [] => Vec::new(),
-                        dims => {
-                            let scope = Scope { map: HashMap::new(), parent: None };
-                            let _ = scope;
-                            let mut out = Vec::new();
-                            for d in dims {
-                                match d {
-                                    Dim::Size(e) => match fold(self.rv(e)?) {
-                                        Expr::Int(k) if k > 0 => out.push(k as usize),
-                                        _ => {
-                                            return Err(self.err(
-                                                "E0811",
-                                                e.span(),
-                                                "a local array needs a constant size",
-                                                "size",
-                                            ));
-                                        }
-                                    },
-                                    Dim::Type(t) => {
-                                        let (lo, hi) = self.range(t, t.span)?;
-                                        out.push((hi - lo + 1) as usize);
-                                    }
-                                }
-                            }
-                            out
-                        }
-                    };
+                    let sizes = self.local_sizes(&v.dims)?;
                     if matches!(ty.base, ast::Base::Clock | ast::Base::Chan { .. }) {
                         return Err(self.err(
                             "E0806",
@@ -364,6 +319,31 @@ impl Exec<'_> {
             }
         }
         Ok(())
+    }
+
+    /// The sizes of a local array's dimensions (constants, or bounded types).
+    fn local_sizes(&mut self, dims: &[Dim]) -> R<Vec<usize>> {
+        let mut out = Vec::new();
+        for d in dims {
+            out.push(match d {
+                Dim::Size(e) => match fold(self.rv(e)?) {
+                    Expr::Int(k) if k > 0 => k as usize,
+                    _ => {
+                        return Err(self.err(
+                            "E0811",
+                            e.span(),
+                            "a local array needs a constant size",
+                            "size",
+                        ));
+                    }
+                },
+                Dim::Type(t) => {
+                    let (lo, hi) = self.range(t, t.span)?;
+                    (hi - lo + 1) as usize
+                }
+            });
+        }
+        Ok(out)
     }
 
     fn local_tree(&mut self, sizes: &[usize], init: &Expr) -> Place {
