@@ -137,10 +137,10 @@ const REFUSALS: &[(&str, &str, &str, &str)] = &[
     ("import \"libm.so\" { int f(); };", "", "E0805", "import"),
     ("typedef struct { int a; clock c; } t;", "", "E0806", "clock"),
     (
-        "typedef struct { int a; } t; t s, u;\nprocess P() { state a, b; init a; trans a -> b { guard s == u; }; }\nsystem P;",
+        "typedef struct { int a; } t; t s, u;\nprocess P() { state a, b; init a; trans a -> b { guard s == 1; }; }\nsystem P;",
         "",
-        "E0806",
-        "s",
+        "E0811",
+        "s == 1",
     ),
     (
         "clock x; urgent chan u;\nprocess P() { state a, b; init a; trans a -> b { guard x > 1; sync u!; }; }\nsystem P;",
@@ -972,12 +972,66 @@ const LANGUAGE: &[(&str, &str, &str, &str)] = &[
         "E0601",
     ),
     (
-        "struct: compared or returned as a value",
-        "typedef struct { int[0,9] id; bool busy; } job_t;\njob_t a, b;\nprocess P() { state s, c; init s; trans s -> c { guard a == b; }; }\nsystem P;",
-        "",
-        "E0806",
+        "struct: compared with `==` and `!=` (a guard, a query)",
+        "typedef struct { int[0,9] id; bool busy; } job_t;\njob_t a = {3, true}, b;\nprocess P() { state s, c, d; init s; trans s -> c { guard a != b; assign b = a; }, c -> d { guard a == b; }; }\nsystem P;",
+        "E<> P.d && a == b && !(a != b)",
+        "sat",
     ),
-    ("struct: a clock or channel field", "typedef struct { clock x; } t;", "", "E0806"),
+    (
+        "struct: compared with a struct of another type",
+        "typedef struct { int[0,9] id; } a_t;\ntypedef struct { int[0,9] n; } b_t;\na_t a; b_t b;\nprocess P() { state s, c; init s; trans s -> c { guard a == b; }; }\nsystem P;",
+        "",
+        "E0811",
+    ),
+    (
+        "struct: compared with a number",
+        "typedef struct { int[0,9] id; bool busy; } job_t;\njob_t a;\nprocess P() { state s, c; init s; trans s -> c { guard a == 0; }; }\nsystem P;",
+        "",
+        "E0811",
+    ),
+    (
+        "arrays compared with `==`",
+        "int a[2] = {1, 2}, b[2];\nprocess P() { state s, c, d; init s; trans s -> c { assign b[0] = 1, b[1] = 2; }, c -> d { guard a == b; }; }\nsystem P;",
+        "E<> P.d",
+        "sat",
+    ),
+    (
+        "struct: returned by a function (at load time)",
+        "typedef struct { int[0,9] id; bool busy; } job_t;\njob_t a;\njob_t mk(int[0,9] i) { job_t r = {0, true}; r.id = i; return r; }\nprocess P() { state s, c; init s; trans s -> c { assign a = mk(4); }; }\nsystem P;",
+        "E<> a.id == 4 && a.busy",
+        "sat",
+    ),
+    (
+        "struct: returned under a condition on the state",
+        "typedef struct { int[0,9] id; bool busy; } job_t;\nint[0,1] n = 1; job_t a = {1, true}, b = {2, false}, c;\njob_t pick() { if (n > 0) return a; return b; }\nprocess P() { state s, t; init s; trans s -> t { assign c = pick(), n = 0; }; }\nsystem P;",
+        "E<> P.t && c == a && c.id == 1",
+        "sat",
+    ),
+    (
+        "struct: returned by a function run on the state, passed on by value",
+        "typedef struct { int[0,9] id; bool busy; } job_t;\njob_t q[3] = {{1, false}, {2, true}, {3, true}}; int[0,3] len = 2; int[0,9] n;\njob_t first() { int[0,2] i = 0; while (i + 1 < len && !q[i].busy) i++; return q[i]; }\nint id_of(job_t j) { return j.id; }\nprocess P() { state s, c; init s; trans s -> c { assign n = id_of(first()); }; }\nsystem P;",
+        "E<> P.c && n == 2",
+        "sat",
+    ),
+    (
+        "struct: `c ? a : b` of structs",
+        "typedef struct { int[0,9] id; bool busy; } job_t;\nint[0,1] n = 1; job_t a = {1, true}, b = {2, false}, c;\nprocess P() { state s, t; init s; trans s -> t { assign c = n > 0 ? a : b; }; }\nsystem P;",
+        "E<> c == a",
+        "sat",
+    ),
+    (
+        "struct: a returned struct used as a number",
+        "typedef struct { int[0,9] id; bool busy; } job_t;\njob_t a;\njob_t mk() { return a; }\nint[0,9] n;\nprocess P() { state s, c; init s; trans s -> c { assign n = mk() + 1; }; }\nsystem P;",
+        "",
+        "E0811",
+    ),
+    ("struct: a clock field", "typedef struct { clock x; } t;", "", "E0806"),
+    (
+        "struct: a channel field (UPPAAL's type checker refuses it too)",
+        "typedef struct { chan c; } t;",
+        "",
+        "E0811",
+    ),
     (
         "meta",
         "meta int m;\nint[0,9] n;\nprocess P() { state a, c; init a; trans a -> c { assign m = 4, n = m; }; }\nsystem P;",
@@ -985,7 +1039,60 @@ const LANGUAGE: &[(&str, &str, &str, &str)] = &[
         "sat",
     ),
     ("double", "double d;", "", "E0802"),
-    ("`scalar[N]` sets", "typedef scalar[3] s_t;", "", "E0806"),
+    (
+        "`scalar[N]`: a variable, assigned from a select, compared with `==`, `!=`",
+        "typedef scalar[3] id_t;\nid_t a, b;\nprocess P() { state s, c; init s; trans s -> c { select i : id_t; guard i != a; assign b = i; }; }\nsystem P;",
+        "E<> P.c && b != a && !(b == a)",
+        "sat",
+    ),
+    (
+        "`scalar[N]`: an array indexed by the set, `forall`, `exists`, `sum`",
+        "typedef scalar[3] id_t;\nint[0,1] a[id_t];\nprocess P() { state s; init s; trans s -> s { select i : id_t; guard a[i] == 0; assign a[i] = 1; }; }\nsystem P;",
+        "E<> (sum (i : id_t) a[i]) == 3 && forall (i : id_t) a[i] == 1 && !exists (i : id_t) a[i] == 0",
+        "sat",
+    ),
+    (
+        "`scalar[N]`: template parameters, one process per element",
+        "typedef scalar[2] id_t;\nid_t owner; bool taken;\nprocess P(const id_t id) { state idle, cs; init idle; trans idle -> cs { guard !taken; assign taken = true, owner = id; }; }\nsystem P;",
+        "A[] forall (i : id_t) P(i).cs imply owner == i",
+        "sat",
+    ),
+    (
+        "`scalar[N]`: `for (i : T)` in a function, a scalar parameter",
+        "typedef scalar[3] id_t;\nint[0,3] a[id_t]; id_t k;\nvoid fill(id_t j) { for (i : id_t) a[i] = 1; a[j] = 3; }\nprocess P() { state s, c; init s; trans s -> c { assign fill(k); }; }\nsystem P;",
+        "E<> P.c && a[k] == 3 && (sum (i : id_t) a[i]) == 5",
+        "sat",
+    ),
+    (
+        "`scalar[N]`: compared with `<`",
+        "typedef scalar[3] id_t;\nid_t a, b;\nprocess P() { state s, c; init s; trans s -> c { guard a < b; }; }\nsystem P;",
+        "",
+        "E0811",
+    ),
+    (
+        "`scalar[N]`: arithmetic",
+        "typedef scalar[3] id_t;\nid_t a; int n;\nprocess P() { state s, c; init s; trans s -> c { assign n = a + 1; }; }\nsystem P;",
+        "",
+        "E0811",
+    ),
+    (
+        "`scalar[N]`: assigned a number",
+        "typedef scalar[3] id_t;\nid_t a;\nprocess P() { state s, c; init s; trans s -> c { assign a = 1; }; }\nsystem P;",
+        "",
+        "E0811",
+    ),
+    (
+        "`scalar[N]`: an array indexed by the set, indexed by a number",
+        "typedef scalar[3] id_t;\nint a[id_t];\nprocess P() { state s, c; init s; trans s -> c { assign a[0] = 1; }; }\nsystem P;",
+        "",
+        "E0811",
+    ),
+    (
+        "`scalar[N]`: scalars of two sets compared",
+        "typedef scalar[3] id_t;\ntypedef scalar[3] other_t;\nid_t a; other_t b;\nprocess P() { state s, c; init s; trans s -> c { guard a == b; }; }\nsystem P;",
+        "",
+        "E0811",
+    ),
     (
         "break, continue",
         "int[0,5] n;\nvoid f() { for (i : int[0,4]) { if (i == 1) continue; if (i == 3) break; n = n + 1; } }\nprocess P() { state a, c; init a; trans a -> c { assign f(); }; }\nsystem P;",
@@ -1274,6 +1381,31 @@ const SUCCESSORS: &[(&str, &str, &str, &str)] = &[
          void f() { while (go) r.prio++; }",
         "assign f();",
         "E0601 ~r.prio := 4 is out of range [0,3]",
+    ),
+    (
+        "records compared in a loop on the state",
+        "typedef struct { int[0,9] id; int[0,9] prio; } rec_t;
+         rec_t q[3] = {{1, 5}, {2, 7}, {1, 5}}; int[0,3] len = 3; int[0,3] same;
+         void count() { int i = 0; while (i < len) { if (q[i] == q[0]) same++; i++; } }",
+        "assign count();",
+        "same=2",
+    ),
+    (
+        "a record returned by a function run on the state",
+        "typedef struct { int[0,9] id; int[0,9] prio; } rec_t;
+         rec_t q[3] = {{1, 5}, {2, 7}, {3, 1}}; int[0,3] len = 3; rec_t top;
+         rec_t best() { int i = 0; rec_t r = q[0]; while (i < len) { if (q[i].prio > r.prio) r = q[i]; i++; } return r; }",
+        "assign top = best();",
+        "top.id=2 top.prio=7",
+    ),
+    (
+        "a record returned with a field out of its range",
+        "typedef struct { int[0,9] id; int[0,3] prio; } rec_t;
+         typedef struct { int[0,9] id; int[0,9] prio; } wide_t;
+         wide_t w = {1, 8}; int[0,3] len = 1; rec_t r;
+         rec_t narrow() { int i = 0; rec_t t; while (i < len) { t.id = w.id; t.prio = w.prio; i++; } return t; }",
+        "assign r = narrow();",
+        "E0601 ~:= 8 is out of range [0,3]",
     ),
     (
         "recursion too deep",

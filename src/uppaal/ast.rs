@@ -138,6 +138,9 @@ pub enum Base {
     Named(String),
     /// `struct { int a; bool b[2]; ... }`: its fields in order.
     Struct(Vec<Field>),
+    /// `scalar[N]`, a scalar set of `N` elements (UPPAAL's symmetric, unordered
+    /// values: assigned, compared by `==`/`!=`, used as indices).
+    Scalar(Box<Expr>),
 }
 
 /// A field of a `struct` type: its type, name and array sizes.

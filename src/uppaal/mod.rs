@@ -155,8 +155,8 @@ functions at load time and needs their bodies.",
     CodeInfo {
         code: "E0806",
         title: "construct outside the subset",
-        explanation: "The construct named in the message (scalar, string, a struct used as a \
-value or with a clock or channel field, process priority, partial instantiation, deadlock, a \
+        explanation: "The construct named in the message (string, a struct with a clock field, \
+process priority, partial instantiation, deadlock, a \
 channel parameter of a function run on the state, sup/inf/leads-to query, a local clock, ...) is not part of the UPPAAL subset tgac reads (see \
 docs/uppaal.md). It is refused rather than misread.",
     },
@@ -180,7 +180,11 @@ XTA process does not exist.",
         title: "type or value error in an UPPAAL model",
         explanation: "An expression is used where it does not fit: a non-constant array size, \
 range or constant, an initial value outside its range, an assignment to a constant, a channel or \
-array used as a value, an index of something that is not an array, a select over an unbounded type.",
+array used as a value, an index of something that is not an array, a select over an unbounded type; \
+as in UPPAAL's type checker: structs (and arrays) compared with `==`/`!=` or assigned must have the \
+same type, a struct is not a number, a struct field cannot be a channel, and a scalar of a scalar set \
+(`scalar[N]`) is only assigned, compared with `==`/`!=` (with one of its set), used as an index of an \
+array indexed by its set and passed to a parameter of its set.",
     },
     CodeInfo {
         code: "E0812",

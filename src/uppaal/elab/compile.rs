@@ -8,22 +8,17 @@
 //! with strides, so the solver's state stays a vector of integers.
 
 use super::declarations::{INT_MAX, INT_MIN};
-use super::layout::{Ty, Val, bin, binop, dims_of, elem, fold_int, from_place, same_layout};
+use super::layout::{Ty, Val, bin, binop, dims_of, elem, fold_int, from_place};
 use super::types::{Elab, Frame, R, Sym};
 use crate::ta::BinOp;
 use crate::ta::program::{self as p, Arg, ClockPlace, FuncId, Param, Place, Slot, Term};
 use crate::uppaal::ast::{self, BinOp as A, Dim, Expr as E, Func, Init, Sp, Stmt, UnOp};
 use std::rc::Rc;
 
-/// A compiler of one function body (or one label) in its frame of names.
-pub(super) struct Comp<'a> {
-    el: &'a Elab,
-    frame: Rc<Frame>,
-    names: Vec<(String, Val)>,
-    slots: Vec<Slot>,
-    refs: usize,
-    current: Option<(String, FuncId, Rc<Func>)>,
-}
+mod comp;
+mod records;
+use comp::Comp;
+use records::{copy, returns_record};
 
 impl Elab {
     /// The function `f` of `frame`, compiled once (recursive calls included).
@@ -47,9 +42,16 @@ impl Elab {
         self.compiled.borrow_mut().insert(key, id);
         let mut c = Comp::new(self, frame.clone(), &[]);
         c.current = Some((f.name.clone(), id, f.clone()));
-        let params = f.params.iter().map(|q| c.param(q)).collect::<R<Vec<_>>>()?;
+        let mut params = f.params.iter().map(|q| c.param(q)).collect::<R<Vec<_>>>()?;
+        let record = returns_record(f, frame);
+        if let Some(t) = record.clone() {
+            c.refs += 1;
+            params.push(Param::Ref(c.refs - 1));
+            c.result = Some((Place::Ref(c.refs - 1), t));
+        }
         let body = c.block(&f.body)?;
         let ret = match f.ret.base {
+            _ if record.is_some() => None,
             ast::Base::Void => None,
             _ => Some(c.range(&f.ret)?),
         };
@@ -67,7 +69,7 @@ impl Elab {
         name: String,
     ) -> R<FuncId> {
         let mut c = Comp::new(self, frame.clone(), selects);
-        let body = exprs.iter().map(|e| Ok(p::Stmt::Do(c.term(e)?))).collect::<R<Vec<_>>>()?;
+        let body = exprs.iter().map(|e| Ok(p::Stmt::Do(c.effect(e)?))).collect::<R<Vec<_>>>()?;
         Ok(self.push_fn(p::Function {
             name,
             slots: c.slots,
@@ -112,7 +114,7 @@ impl Elab {
 impl<'a> Comp<'a> {
     fn new(el: &'a Elab, frame: Rc<Frame>, selects: &[(String, i64)]) -> Comp<'a> {
         let names = selects.iter().map(|(n, v)| (n.clone(), Val::Const(*v))).collect();
-        Comp { el, frame, names, slots: Vec::new(), refs: 0, current: None }
+        Comp { el, frame, names, slots: Vec::new(), refs: 0, current: None, result: None }
     }
 
     fn err(
@@ -172,6 +174,7 @@ impl<'a> Comp<'a> {
             ast::Base::Int(Some((lo, hi))) => Ok((self.konst(lo)?, self.konst(hi)?)),
             ast::Base::Int(None) => Ok((INT_MIN, INT_MAX)),
             ast::Base::Bool => Ok((0, 1)),
+            ast::Base::Scalar(n) => Ok((0, self.konst(n)? - 1)),
             ast::Base::Named(n) => match self.lookup(n, ty.span)? {
                 Val::Type(lo, hi) => Ok((lo, hi)),
                 Val::StructType(_) => Err(crate::uppaal::parse::refuse(
@@ -286,10 +289,16 @@ impl<'a> Comp<'a> {
     fn stmt(&mut self, s: &Stmt, out: &mut Vec<p::Stmt>) -> R<()> {
         match s {
             Stmt::Empty => {}
-            Stmt::Expr(e) => out.push(p::Stmt::Do(self.term(e)?)),
+            Stmt::Expr(e) => out.push(p::Stmt::Do(self.effect(e)?)),
             Stmt::Block(b) => out.extend(self.block(b)?),
             Stmt::Local { ty, vars } => {
-                if !matches!(ty.base, ast::Base::Int(_) | ast::Base::Bool | ast::Base::Named(_)) {
+                if !matches!(
+                    ty.base,
+                    ast::Base::Int(_)
+                        | ast::Base::Bool
+                        | ast::Base::Named(_)
+                        | ast::Base::Scalar(_)
+                ) {
                     return Err(self.err(
                         "E0806",
                         ty.span,
@@ -306,7 +315,8 @@ impl<'a> Comp<'a> {
                             inits.push(self.term(e)?)
                         }
                         Some(Init::Expr(e)) => {
-                            let src = self.aggregate(e, &t)?;
+                            let (pre, src) = self.aggregate(e, &t)?;
+                            out.extend(pre.into_iter().map(p::Stmt::Do));
                             inits
                                 .extend((0..t.size()).map(|k| Term::Load(elem(&src, k, t.size()))));
                         }
@@ -363,6 +373,13 @@ impl<'a> Comp<'a> {
                 let test_first = matches!(s, Stmt::While(..));
                 out.push(p::Stmt::Loop { test_first, cond, body, step: None });
             }
+            Stmt::Return(Some(e), _) if self.result.is_some() => {
+                let (dst, t) = self.result.clone().expect("a struct returned");
+                let (pre, src) = self.aggregate(e, &t)?;
+                out.extend(pre.into_iter().map(p::Stmt::Do));
+                out.push(p::Stmt::Do(Term::Seq(copy(&dst, &src, t.size()))));
+                out.push(p::Stmt::Return(None));
+            }
             Stmt::Return(e, _) => {
                 out.push(p::Stmt::Return(e.as_ref().map(|e| self.term(e)).transpose()?))
             }
@@ -418,19 +435,6 @@ impl<'a> Comp<'a> {
                 )),
             },
             _ => Err(self.err("E0811", e.span(), "expected a variable", "not assignable")),
-        }
-    }
-
-    /// A struct or array `e` of the shape `t` (the source of a copy).
-    fn aggregate(&mut self, e: &E, t: &Ty) -> R<Place> {
-        match self.access(e)? {
-            Val::Data(pl, u) if u.size() == t.size() && same_layout(&u, t) => Ok(pl),
-            _ => Err(self.err(
-                "E0811",
-                e.span(),
-                "an assignment between values of different types",
-                "different types",
-            )),
         }
     }
 
@@ -551,6 +555,21 @@ impl<'a> Comp<'a> {
                     UnOp::BitNot => bin(BinOp::Sub, Term::Neg(a), Term::Int(1)),
                 }
             }
+            E::Binary(op @ (A::Eq | A::Ne), a, b, sp)
+                if matches!(self.whole(a), Ok(Some(_))) || matches!(self.whole(b), Ok(Some(_))) =>
+            {
+                match (self.whole(a)?, self.whole(b)?) {
+                    (Some(x), Some(y)) => self.compare(x, y, *op == A::Eq, *sp)?,
+                    _ => {
+                        return Err(self.err(
+                            "E0811",
+                            *sp,
+                            "a struct (or an array) compared with a value of another type",
+                            "different types",
+                        ));
+                    }
+                }
+            }
             E::Binary(op, a, b, _) => {
                 let (x, y) = (self.term(a)?, self.term(b)?);
                 match op {
@@ -591,16 +610,9 @@ impl<'a> Comp<'a> {
                     Val::Hybrid => self.term(r)?,
                     // a struct (or an array) assigned whole: scalar by scalar
                     Val::Data(pl, t @ (Ty::Struct(_) | Ty::Arr(..))) if op.is_none() => {
-                        let src = self.aggregate(r, &t)?;
-                        let n = t.size();
-                        Term::Seq(
-                            (0..n)
-                                .map(|k| {
-                                    let v = Box::new(Term::Load(elem(&src, k, n)));
-                                    Term::Assign(elem(&pl, k, n), None, v)
-                                })
-                                .collect(),
-                        )
+                        let (mut pre, src) = self.aggregate(r, &t)?;
+                        pre.extend(copy(&pl, &src, t.size()));
+                        Term::Seq(pre)
                     }
                     _ => {
                         let pl = self.data_place(l)?;
@@ -626,6 +638,22 @@ impl<'a> Comp<'a> {
     }
 
     fn call(&mut self, f: &str, args: &[E], sp: Sp) -> R<Term> {
+        if self.record_of_call(f, sp)?.is_some() {
+            return Err(self.err(
+                "E0811",
+                sp,
+                format!("`{f}` returns a struct, used here as a number"),
+                "struct",
+            ));
+        }
+        let (pre, id, out) = self.call_parts(f, args, sp)?;
+        let call = Term::Call(id, out);
+        Ok(if pre.is_empty() { call } else { Term::Seq([pre, vec![call]].concat()) })
+    }
+
+    /// A call: the terms its arguments need first (calls returning structs passed
+    /// by value), the function and its arguments.
+    fn call_parts(&mut self, f: &str, args: &[E], sp: Sp) -> R<(Vec<Term>, FuncId, Vec<Arg>)> {
         let (id, func) = match self.lookup(f, sp)? {
             Val::Func(func, frame) => (self.el.compile_fn(&func, &frame)?, func),
             Val::Myself(id, func) => (id, func),
@@ -646,8 +674,15 @@ impl<'a> Comp<'a> {
                 "call",
             ));
         }
-        let mut out = Vec::new();
+        let (mut pre, mut out) = (Vec::new(), Vec::new());
         for (q, a) in func.params.iter().zip(args) {
+            if let (false, E::Call(..)) = (q.by_ref, a)
+                && let Some((before, pl, t)) = self.whole(a)?
+            {
+                pre.extend(before);
+                out.push(Arg::Copy(pl, t.size()));
+                continue;
+            }
             out.push(match (&q.ty.base, self.access(a)) {
                 (ast::Base::Clock, Ok(Val::Clock(c, _))) => Arg::ClockRef(c),
                 (ast::Base::Clock, _) => {
@@ -673,6 +708,6 @@ impl<'a> Comp<'a> {
                 _ => Arg::Value(self.term(a)?),
             });
         }
-        Ok(Term::Call(id, out))
+        Ok((pre, id, out))
     }
 }

@@ -76,6 +76,19 @@ impl Elab {
             }
             ast::Base::Int(None) => Some((INT_MIN, INT_MAX)),
             ast::Base::Bool => Some((0, 1)),
+            // a scalar set's elements are 0..N-1 (`elab::scalars` checks UPPAAL's rules)
+            ast::Base::Scalar(n) => {
+                let n = self.const_int(n, scope)?;
+                if n < 1 {
+                    return Err(self.err(
+                        "E0811",
+                        ty.span,
+                        format!("a scalar set of {n} elements"),
+                        "empty set",
+                    ));
+                }
+                Some((0, n - 1))
+            }
             ast::Base::Named(n) => match scope.get(n) {
                 Some(Sym::Type(lo, hi)) => Some((*lo, *hi)),
                 Some(Sym::Struct(_)) => None,
@@ -121,11 +134,20 @@ impl Elab {
                     Some((lo, hi)) => {
                         Shape::Scalar { lo, hi, boolean: f.ty.base == ast::Base::Bool }
                     }
+                    None if matches!(f.ty.base, ast::Base::Chan { .. }) => {
+                        return Err(self.err(
+                            "E0811",
+                            f.ty.span,
+                            "a struct field cannot be a channel (UPPAAL's type checker refuses it too)",
+                            "channel field",
+                        )
+                        .help("declare the channel (or an array of channels) beside the struct"));
+                    }
                     None => {
                         return Err(self.err(
                             "E0806",
                             f.ty.span,
-                            "a struct field of a type other than an integer, a boolean or a struct (a clock, a channel) is outside the subset",
+                            "a struct field of a type other than an integer, a boolean, a scalar or a struct (a clock) is outside the subset",
                             "field type",
                         ));
                     }

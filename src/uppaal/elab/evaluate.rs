@@ -2,7 +2,7 @@
 //! ranges, clock atoms of guards and invariants, and the channels a synchronisation names.
 
 use super::fold::{binary, flip, fold};
-use super::interpreter::Exec;
+use super::interpreter::{Exec, Operand};
 use super::types::{Place, R, Sym};
 use crate::ta::{self, BinOp, ClockAtom, Expr, Rel};
 use crate::uppaal::ast::{self, BinOp as A, Expr as E, Sp, UnOp};
@@ -24,7 +24,17 @@ impl Exec<'_> {
                 let p = self.place(e)?;
                 self.read(&p, e.span())?
             }
-            E::Call(f, args, sp) => self.call(f, args, *sp)?,
+            E::Call(f, args, sp) => match self.invoke(f, args, *sp)? {
+                Operand::Value(v) => v,
+                Operand::Whole(_) => {
+                    return Err(self.err(
+                        "E0811",
+                        *sp,
+                        format!("`{f}` returns a struct, used here as a number"),
+                        "struct",
+                    ));
+                }
+            },
             E::Unary(op, a, _) => {
                 let a = self.rv(a)?;
                 match op {
@@ -32,6 +42,23 @@ impl Exec<'_> {
                     UnOp::Not => Expr::Not(Box::new(a)),
                     UnOp::Plus => a,
                     UnOp::BitNot => Expr::bin(BinOp::Sub, Expr::Neg(Box::new(a)), Expr::Int(1)),
+                }
+            }
+            E::Binary(op @ (A::Eq | A::Ne), a, b, sp) => {
+                match (self.operand(a)?, self.operand(b)?) {
+                    (Operand::Value(x), Operand::Value(y)) => binary(*op, x, y),
+                    (Operand::Whole(p), Operand::Whole(q)) => {
+                        let eq = self.equal(&p, &q, *sp)?;
+                        if *op == A::Eq { eq } else { fold(Expr::Not(Box::new(eq))) }
+                    }
+                    _ => {
+                        return Err(self.err(
+                            "E0811",
+                            *sp,
+                            "a struct (or an array) compared with a value of another type",
+                            "different types",
+                        ));
+                    }
                 }
             }
             E::Binary(op, a, b, _) => {
@@ -47,7 +74,8 @@ impl Exec<'_> {
                 }
             }
             E::Assign(None, l, r, sp) if self.place(l)?.is_aggregate() => {
-                let (dst, src) = (self.place(l)?, self.place(r)?);
+                let dst = self.place(l)?;
+                let src = self.whole(r)?;
                 self.assign_aggregate(&dst, &src, *sp)?;
                 Expr::Int(0)
             }
@@ -92,9 +120,89 @@ impl Exec<'_> {
         })
     }
 
+    /// `e` as an operand of `==`/`!=` (or a `return`): a value, or a struct or an
+    /// array whole (a variable, an element, a field, a call returning a struct).
+    pub(super) fn operand(&mut self, e: &E) -> R<Operand> {
+        match e {
+            E::Name(..) | E::Index(..) | E::Field(..) => {
+                let p = self.place(e)?;
+                if p.is_aggregate() {
+                    return Ok(Operand::Whole(p));
+                }
+                Ok(Operand::Value(self.read(&p, e.span())?))
+            }
+            E::Call(f, args, sp) => self.invoke(f, args, *sp),
+            E::Cond(c, a, b, sp) => match fold(self.rv(c)?) {
+                Expr::Int(k) => self.operand(if k != 0 { a } else { b }),
+                Expr::Bool(k) => self.operand(if k { a } else { b }),
+                c => match (self.operand(a)?, self.operand(b)?) {
+                    (Operand::Value(x), Operand::Value(y)) => {
+                        Ok(Operand::Value(Expr::Cond(Box::new(c), Box::new(x), Box::new(y))))
+                    }
+                    // the struct picked on the state: element 0 when `c` holds
+                    (Operand::Whole(p), Operand::Whole(q)) if p.same_shape(&q) => {
+                        let pick =
+                            Expr::Cond(Box::new(c), Box::new(Expr::Int(0)), Box::new(Expr::Int(1)));
+                        Ok(Operand::Whole(Place::Dyn(pick, vec![p, q])))
+                    }
+                    _ => Err(self.err(
+                        "E0811",
+                        *sp,
+                        "the two values of `c ? a : b` have different types",
+                        "different types",
+                    )),
+                },
+            },
+            _ => Ok(Operand::Value(self.rv(e)?)),
+        }
+    }
+
+    /// `e`, which must be a struct or an array whole (the source of an assignment,
+    /// an initialiser, a copy).
+    pub(super) fn whole(&mut self, e: &E) -> R<Place> {
+        match self.operand(e)? {
+            Operand::Whole(p) => Ok(p),
+            Operand::Value(_) => Err(self.err(
+                "E0811",
+                e.span(),
+                "an assignment between values of different types",
+                "different types",
+            )),
+        }
+    }
+
+    /// `p == q` for structs (or arrays) of the same type: every scalar equal. As in
+    /// UPPAAL, the types must be the same: fields, sizes, and the ranges of the
+    /// fields (of two variables).
+    fn equal(&mut self, p: &Place, q: &Place, sp: Sp) -> R<Expr> {
+        let (a, b) = (p.leaves(), q.leaves());
+        let range = |x: &Place| match x {
+            Place::Var(v) => Some(self.el.net.vars[*v].kind),
+            _ => None,
+        };
+        let same_ranges = a.iter().zip(&b).all(|(x, y)| match (range(x), range(y)) {
+            (Some(r), Some(s)) => r == s,
+            _ => true,
+        });
+        if a.len() != b.len() || !p.same_shape(q) || !same_ranges {
+            return Err(self.err(
+                "E0811",
+                sp,
+                "a comparison between values of different types (UPPAAL compares structs and arrays of the same type)",
+                "different types",
+            ));
+        }
+        let mut all = Expr::Bool(true);
+        for (x, y) in a.iter().zip(&b) {
+            let eq = Expr::bin(BinOp::Eq, self.read(x, sp)?, self.read(y, sp)?);
+            all = fold(Expr::bin(BinOp::And, all, eq));
+        }
+        Ok(all)
+    }
+
     /// `dst = src` for structs (and arrays) of the same shape: every scalar of `src`
     /// is read before any is written.
-    fn assign_aggregate(&mut self, dst: &Place, src: &Place, sp: Sp) -> R<()> {
+    pub(super) fn assign_aggregate(&mut self, dst: &Place, src: &Place, sp: Sp) -> R<()> {
         let (d, s) = (dst.leaves(), src.leaves());
         let same = d.len() == s.len() && src.is_aggregate() && dst.same_shape(src);
         if !same {
@@ -126,6 +234,10 @@ impl Exec<'_> {
                 }
             }
             ast::Base::Bool => Some((0, 1)),
+            ast::Base::Scalar(n) => match fold(self.rv(n)?) {
+                Expr::Int(k) if k > 0 => Some((0, k - 1)),
+                _ => None,
+            },
             _ => None,
         };
         range

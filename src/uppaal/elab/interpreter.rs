@@ -35,6 +35,9 @@ pub(super) struct Exec<'a> {
     pub(super) resets: Vec<(ta::ClockId, i64, Sp)>,
     pub(super) done: Expr,
     pub(super) ret: Option<Expr>,
+    /// The value a function returning a struct returns: slots of the call, written
+    /// by its `return`s (under the conditions met so far).
+    pub(super) ret_place: Option<Place>,
     pub(super) depth: usize,
     pub(super) steps: usize,
     /// The functions being called, innermost last: a body sees its own name.
@@ -59,6 +62,7 @@ impl<'a> Exec<'a> {
             resets: Vec::new(),
             done: Expr::Bool(false),
             ret: None,
+            ret_place: None,
             depth: 0,
             steps: 0,
             calling: Vec::new(),
@@ -227,11 +231,11 @@ impl<'a> Exec<'a> {
 
     pub(super) fn read(&self, p: &Place, sp: Sp) -> R<Expr> {
         if p.is_aggregate() && !matches!(p, Place::Arr(_)) {
-            return Err(crate::uppaal::parse::refuse(
-                self.el.file,
+            return Err(self.err(
+                "E0811",
                 sp,
-                "E0806",
-                "a struct used as a value (compared, returned or computed with; fields and struct assignments are read)",
+                "a struct used as a number (a struct is assigned, compared with `==` or `!=`, passed and returned whole, or read field by field)",
+                "struct",
             ));
         }
         Ok(match p {
@@ -362,6 +366,13 @@ impl<'a> Exec<'a> {
         }
         Ok((out, self.resets.into_iter().map(|(c, k, _)| (c, k)).collect()))
     }
+}
+
+/// A value the interpreter computed: a scalar (an expression over the state
+/// before the edge), or a struct or an array whole (its places).
+pub(super) enum Operand {
+    Value(Expr),
+    Whole(Place),
 }
 
 /// An edge's data updates (in order) and clock resets.

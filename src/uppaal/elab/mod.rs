@@ -12,6 +12,7 @@ mod fold;
 mod interpreter;
 mod layout;
 mod queries;
+mod scalars;
 mod statements;
 mod templates;
 mod types;
@@ -37,6 +38,7 @@ pub struct Elaborated {
 }
 
 pub fn elaborate(file: FileId, name: &str, text: &str, m: &Model) -> R<Elaborated> {
+    scalars::check(file, m)?;
     let mut el = Elab {
         file,
         net: Network { name: name.to_string(), ..Network::default() },

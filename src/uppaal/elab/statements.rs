@@ -2,7 +2,7 @@
 //! blocks, loops unrolled at load time, and `if`s on the state merged into conditions.
 
 use super::fold::fold;
-use super::interpreter::{Exec, FrameRef};
+use super::interpreter::{Exec, FrameRef, Operand};
 use super::types::{Place, R, Shape, Sym};
 use crate::ta::{self, Expr};
 use crate::uppaal::ast::{self, Dim, Expr as E, Init, Sp, Stmt};
@@ -12,7 +12,8 @@ const MAX_STEPS: usize = 100_000;
 const MAX_DEPTH: usize = 64;
 
 impl Exec<'_> {
-    pub(super) fn call(&mut self, f: &str, args: &[E], sp: Sp) -> R<Expr> {
+    /// A call: its value, or the struct it returns (slots of the call).
+    pub(super) fn invoke(&mut self, f: &str, args: &[E], sp: Sp) -> R<Operand> {
         let sym = self.lookup(f, sp)?;
         let Sym::Func(func, frame) = sym.clone() else {
             return Err(self.err(
@@ -53,7 +54,7 @@ impl Exec<'_> {
                 if p.by_ref || matches!(p.ty.base, ast::Base::Clock | ast::Base::Chan { .. }) {
                     self.place(a)?
                 } else if !p.dims.is_empty() || self.struct_type(&p.ty)?.is_some() {
-                    let src = self.place(a)?;
+                    let src = self.whole(a)?;
                     self.copy(&src, a.span())?
                 } else {
                     let v = fold(self.rv(a)?);
@@ -67,22 +68,34 @@ impl Exec<'_> {
             std::mem::replace(&mut self.done, Expr::Bool(false)),
             self.ret.take(),
             self.names.len(),
+            self.ret_place.take(),
         );
         self.base = self.names.len();
         self.names.extend(bound);
         self.frames.push(FrameRef::Frame(frame));
         self.calling.push((f.to_string(), sym));
         self.depth += 1;
-        let r = self.block(&func.body);
+        // a struct returned: slots of the call, zero until a `return` writes them
+        let r = match self.struct_type(&func.ret) {
+            Ok(shape) => {
+                self.ret_place = shape.map(|s| self.struct_local(&s, &mut std::iter::empty()));
+                self.block(&func.body)
+            }
+            Err(d) => Err(d),
+        };
         self.depth -= 1;
         self.calling.pop();
         self.frames.pop();
         let ret = std::mem::replace(&mut self.ret, saved.2);
+        let whole = std::mem::replace(&mut self.ret_place, saved.4);
         self.done = saved.1;
         self.base = saved.0;
         self.names.truncate(saved.3);
         r?;
-        Ok(ret.unwrap_or(Expr::Int(0)))
+        Ok(match whole {
+            Some(p) => Operand::Whole(p),
+            None => Operand::Value(ret.unwrap_or(Expr::Int(0))),
+        })
     }
 
     /// A by-value copy of an array or a struct into fresh local slots.
@@ -133,7 +146,7 @@ impl Exec<'_> {
         let vals = match init {
             None => vec![Expr::Int(0); shape.size()],
             Some(Init::Expr(e)) => {
-                let src = self.place(e)?;
+                let src = self.whole(e)?;
                 src.leaves().iter().map(|q| self.read(q, sp)).collect::<R<Vec<_>>>()?
             }
             Some(Init::List(..)) => {
@@ -207,7 +220,7 @@ impl Exec<'_> {
         match s {
             Stmt::Empty => {}
             Stmt::Expr(e) => {
-                self.rv(e)?;
+                self.operand(e)?;
             }
             Stmt::Block(b) => self.block(b)?,
             Stmt::Local { ty, vars } if self.struct_type(ty)?.is_some() => {
@@ -303,6 +316,12 @@ impl Exec<'_> {
                     "`break` and `continue` are run on the state, not at load time",
                     "here",
                 ));
+            }
+            Stmt::Return(Some(e), sp) if self.ret_place.is_some() => {
+                let src = self.whole(e)?;
+                let dst = self.ret_place.clone().expect("a struct returned");
+                self.assign_aggregate(&dst, &src, *sp)?;
+                self.done = Expr::Bool(true);
             }
             Stmt::Return(e, _) => {
                 let v = match e {

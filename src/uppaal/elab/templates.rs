@@ -362,8 +362,11 @@ impl Elab {
         let mark = self.warnings.borrow().len();
         let mut x = self.exec(frame, selects);
         x.index_on_state = true;
-        let effect =
-            tr.assign.iter().try_for_each(|e| x.rv(e).map(drop)).and_then(|_| x.finish(tr.span));
+        let effect = tr
+            .assign
+            .iter()
+            .try_for_each(|e| x.operand(e).map(drop))
+            .and_then(|_| x.finish(tr.span));
         match effect {
             Ok((updates, resets)) => Ok((updates, resets, None)),
             Err(d) if runs_on_state(&d) => {

@@ -142,7 +142,7 @@ impl Parser<'_> {
     fn dims(&mut self) -> PResult<Vec<Dim>> {
         let mut dims = Vec::new();
         while self.eat(Tok::LBracket) {
-            let is_type = matches!(self.word(), Some("int" | "bool" | "const"));
+            let is_type = matches!(self.word(), Some("int" | "bool" | "const" | "scalar"));
             let d = if is_type { Dim::Type(self.ty()?) } else { Dim::Size(self.expr()?) };
             self.expect(Tok::RBracket)?;
             dims.push(d);
@@ -220,7 +220,13 @@ impl Parser<'_> {
                 self.pos += 1;
                 Base::Struct(self.fields()?)
             }
-            Some("scalar") => return Err(self.refuse(sp, "E0806", "a `scalar` type")),
+            Some("scalar") => {
+                self.pos += 1;
+                self.expect(Tok::LBracket)?;
+                let n = self.expr()?;
+                self.expect(Tok::RBracket)?;
+                Base::Scalar(Box::new(n))
+            }
             Some(w) => {
                 let w = w.to_string();
                 self.pos += 1;

@@ -4,7 +4,7 @@
 //!
 //! Every label is parsed in place (its tokens carry file offsets). Constructs outside
 //! tgac's subset that are recognisable here (`double`, hybrid clocks and rates,
-//! probabilities, `import`ed functions, scalar sets, ...) are refused with a coded
+//! probabilities, `import`ed functions, ...) are refused with a coded
 //! diagnostic naming them.
 
 mod declarations;
