@@ -135,7 +135,7 @@ const REFUSALS: &[(&str, &str, &str, &str)] = &[
         "random",
     ),
     ("import \"libm.so\" { int f(); };", "", "E0805", "import"),
-    ("typedef struct { int a; clock c; } t;", "", "E0806", "clock"),
+    ("typedef struct { int a; chan c; } t;", "", "E0811", "chan"),
     (
         "typedef struct { int a; } t; t s, u;\nprocess P() { state a, b; init a; trans a -> b { guard s == 1; }; }\nsystem P;",
         "",
@@ -1025,7 +1025,30 @@ const LANGUAGE: &[(&str, &str, &str, &str)] = &[
         "",
         "E0811",
     ),
-    ("struct: a clock field", "typedef struct { clock x; } t;", "", "E0806"),
+    (
+        "struct: a clock field in a guard, a reset and a query",
+        "typedef struct { clock x; int[0,3] n; } timer_t;\ntimer_t t;\nprocess P() { state a, b; init a; trans a -> b { guard t.x >= 1; assign t.n = 1, t.x = 0; }; }\nsystem P;",
+        "E<> P.b && t.n == 1 && t.x > 5",
+        "sat",
+    ),
+    (
+        "struct: a clock field in an invariant",
+        "typedef struct { clock x; int[0,3] n; } timer_t;\ntimer_t t;\nprocess P() { state a { t.x <= 2 }, b; init a; trans a -> b { guard t.x >= 1; }; }\nsystem P;",
+        "E<> P.a && t.x > 2",
+        "unsat",
+    ),
+    (
+        "struct: a clock field initialised to other than 0",
+        "typedef struct { clock x; int[0,3] n; } timer_t;\ntimer_t t = {1, 0};\nprocess P() { state a; init a; }\nsystem P;",
+        "",
+        "E0811",
+    ),
+    (
+        "struct: a function returning a struct with a clock field",
+        "typedef struct { clock x; int[0,3] n; } timer_t;\ntimer_t t;\ntimer_t get() { return t; }\nint[0,3] n;\nprocess P() { state a, b; init a; trans a -> b { assign n = get().n; }; }\nsystem P;",
+        "",
+        "E0811",
+    ),
     (
         "struct: a channel field (UPPAAL's type checker refuses it too)",
         "typedef struct { chan c; } t;",
@@ -1406,6 +1429,14 @@ const SUCCESSORS: &[(&str, &str, &str, &str)] = &[
          rec_t narrow() { int i = 0; rec_t t; while (i < len) { t.id = w.id; t.prio = w.prio; i++; } return t; }",
         "assign r = narrow();",
         "E0601 ~:= 8 is out of range [0,3]",
+    ),
+    (
+        "a clock field reset by a function run on the state",
+        "typedef struct { clock y; int[0,3] n; } timer_t;
+         timer_t t = {0, 2};
+         void f() { int i = 0; while (i < t.n) i++; t.y = i; }",
+        "assign f();",
+        "t.y:=2 t.n=2",
     ),
     (
         "recursion too deep",

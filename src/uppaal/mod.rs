@@ -155,8 +155,8 @@ functions at load time and needs their bodies.",
     CodeInfo {
         code: "E0806",
         title: "construct outside the subset",
-        explanation: "The construct named in the message (string, a struct with a clock field, \
-process priority, partial instantiation, deadlock, a \
+        explanation: "The construct named in the message (string, a struct with a clock field \
+as a local or a value in a function run on the state, process priority, partial instantiation, deadlock, a \
 channel parameter of a function run on the state, sup/inf/leads-to query, a local clock, ...) is not part of the UPPAAL subset tgac reads (see \
 docs/uppaal.md). It is refused rather than misread.",
     },

@@ -134,7 +134,14 @@ impl<'a> Comp<'a> {
         match self.frame.get(n) {
             Some(Sym::Place(pl)) => from_place(self.el, pl, sp),
             Some(Sym::Type(lo, hi)) => Ok(Val::Type(*lo, *hi)),
-            Some(Sym::Struct(s)) => Ok(Val::StructType(Ty::of(s))),
+            Some(Sym::Struct(s)) => Ty::of(s).map(Val::StructType).ok_or_else(|| {
+                crate::uppaal::parse::refuse(
+                    self.el.file,
+                    sp,
+                    "E0806",
+                    "a struct with a clock field as a parameter or a local of a function run on the state",
+                )
+            }),
             Some(Sym::Func(f, fr)) => Ok(Val::Func(f.clone(), fr.clone())),
             None => match &self.current {
                 Some((m, id, f)) if m == n => Ok(Val::Myself(*id, f.clone())),
@@ -411,6 +418,16 @@ impl<'a> Comp<'a> {
                 self.index(base, index, *sp)
             }
             E::Field(a, f, sp) => match self.access(a)? {
+                Val::Fields(fs) => {
+                    fs.into_iter().find(|(n, _)| n == f).map(|(_, v)| v).ok_or_else(|| {
+                        self.err(
+                            "E0810",
+                            *sp,
+                            format!("the struct has no field `{f}`"),
+                            "no such field",
+                        )
+                    })
+                }
                 Val::Data(pl, t @ Ty::Struct(_)) => {
                     let Ty::Struct(fs) = &t else { unreachable!() };
                     let mut offset = 0;

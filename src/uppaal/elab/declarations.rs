@@ -10,9 +10,9 @@ use std::rc::Rc;
 
 pub const INT_MIN: i64 = -32768;
 
-/// Makes the place of one scalar of a struct: its name, range and whether it is a
-/// `bool`.
-type ScalarLeaf<'a> = dyn FnMut(&mut Elab, String, i64, i64, bool) -> R<Place> + 'a;
+/// Makes the place of one scalar of a struct: its name, and its range and whether
+/// it is a `bool` (`None` for a clock field).
+type ScalarLeaf<'a> = dyn FnMut(&mut Elab, String, Option<(i64, i64, bool)>) -> R<Place> + 'a;
 pub const INT_MAX: i64 = 32767;
 
 impl Elab {
@@ -130,6 +130,7 @@ impl Elab {
             }
             let mut shape = match self.struct_shape(&f.ty, scope)? {
                 Some(s) => s,
+                None if f.ty.base == ast::Base::Clock => Shape::Clock,
                 None => match self.range_of(&f.ty, scope)? {
                     Some((lo, hi)) => {
                         Shape::Scalar { lo, hi, boolean: f.ty.base == ast::Base::Bool }
@@ -147,7 +148,7 @@ impl Elab {
                         return Err(self.err(
                             "E0806",
                             f.ty.span,
-                            "a struct field of a type other than an integer, a boolean, a scalar or a struct (a clock) is outside the subset",
+                            "a struct field of a type other than an integer, a boolean, a scalar, a clock or a struct (a hybrid clock) is outside the subset",
                             "field type",
                         ));
                     }
@@ -193,8 +194,19 @@ impl Elab {
         }
         let origin = self.origin(v.span, format!("`{full}`"));
         let mut it = inits.into_iter();
-        self.shape_tree(&shape, full, &mut |el, name, lo, hi, boolean| {
+        self.shape_tree(&shape, full, &mut |el, name, scalar| {
             let k = it.next().unwrap_or(0);
+            let Some((lo, hi, boolean)) = scalar else {
+                if ty.is_const || k != 0 {
+                    return Err(el.err(
+                        "E0811",
+                        v.span,
+                        format!("the clock `{name}` cannot be a constant or start other than at 0"),
+                        "clock field",
+                    ));
+                }
+                return Ok(Place::Clock(el.net.add_clock(&name, origin.clone())));
+            };
             if ty.is_const {
                 return Ok(Place::Const(k));
             }
@@ -219,7 +231,10 @@ impl Elab {
         leaf: &mut ScalarLeaf<'_>,
     ) -> R<Place> {
         Ok(match shape {
-            Shape::Scalar { lo, hi, boolean } => leaf(self, name.to_string(), *lo, *hi, *boolean)?,
+            Shape::Scalar { lo, hi, boolean } => {
+                leaf(self, name.to_string(), Some((*lo, *hi, *boolean)))?
+            }
+            Shape::Clock => leaf(self, name.to_string(), None)?,
             Shape::Arr(n, s) => Place::Arr(
                 (0..*n)
                     .map(|i| self.shape_tree(s, &format!("{name}[{i}]"), leaf))

@@ -131,6 +131,11 @@ impl<'a> Exec<'a> {
                 let base = self.place(p)?;
                 self.field(base, f, *sp)
             }
+            // a struct a call returns (`mk(1).id`)
+            E::Call(f, args, sp) => match self.invoke(f, args, *sp)? {
+                Operand::Whole(p) => Ok(p),
+                Operand::Value(_) => Err(self.err("E0811", *sp, "expected a variable", "a value")),
+            },
             _ => Err(self.err("E0811", e.span(), "expected a variable", "not assignable")),
         }
     }

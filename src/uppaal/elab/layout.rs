@@ -27,14 +27,17 @@ impl Ty {
         }
     }
 
-    pub(super) fn of(s: &Shape) -> Ty {
-        match s {
+    /// The layout of a struct type's data (`None` when it has a clock field: its
+    /// clocks are no data).
+    pub(super) fn of(s: &Shape) -> Option<Ty> {
+        Some(match s {
             Shape::Scalar { lo, hi, .. } => Ty::Int(*lo, *hi),
-            Shape::Arr(n, s) => Ty::Arr(*n, Box::new(Ty::of(s))),
-            Shape::Struct(fs) => {
-                Ty::Struct(fs.iter().map(|(f, s)| (f.clone(), Ty::of(s))).collect())
-            }
-        }
+            Shape::Clock => return None,
+            Shape::Arr(n, s) => Ty::Arr(*n, Box::new(Ty::of(s)?)),
+            Shape::Struct(fs) => Ty::Struct(
+                fs.iter().map(|(f, s)| Some((f.clone(), Ty::of(s)?))).collect::<Option<_>>()?,
+            ),
+        })
     }
 }
 
@@ -54,6 +57,9 @@ pub(super) enum Val {
     Type(i64, i64),
     /// A typedef of a struct.
     StructType(Ty),
+    /// A struct with a clock field, field by field (its clocks and data are not
+    /// laid out one after the other).
+    Fields(Vec<(String, Val)>),
 }
 
 /// The value of a place of the elaborator (a global or a process's variable,
@@ -79,6 +85,11 @@ pub(super) fn from_place(el: &Elab, pl: &EPlace, sp: Sp) -> R<Val> {
 /// A struct of the elaborator's places as one value: its fields must be laid out
 /// one after the other (as declarations lay them).
 pub(super) fn record(el: &Elab, fs: &[(String, EPlace)], sp: Sp) -> R<Val> {
+    let leaves = EPlace::Struct(fs.to_vec()).leaves();
+    if leaves.iter().any(|l| matches!(l, EPlace::Clock(_))) {
+        let fields = fs.iter().map(|(f, q)| Ok((f.clone(), from_place(el, q, sp)?)));
+        return Ok(Val::Fields(fields.collect::<R<_>>()?));
+    }
     let mut fields = Vec::new();
     let mut first = None;
     for (f, q) in fs {
@@ -152,6 +163,14 @@ pub(super) fn array(el: &Elab, es: &[EPlace], sp: Sp) -> R<Val> {
             Val::Clock(ClockPlace::Clock(*c0), [vec![n], d.clone()].concat())
         }
         Val::Hybrid => Val::Hybrid,
+        Val::Fields(_) => {
+            return Err(crate::uppaal::parse::refuse(
+                el.file,
+                sp,
+                "E0806",
+                "an array of structs with clock fields in a function run on the state",
+            ));
+        }
         _ => return Err(bad()),
     })
 }

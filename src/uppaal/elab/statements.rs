@@ -77,6 +77,12 @@ impl Exec<'_> {
         self.depth += 1;
         // a struct returned: slots of the call, zero until a `return` writes them
         let r = match self.struct_type(&func.ret) {
+            Ok(Some(shape)) if shape.has_clock() => Err(self.err(
+                "E0811",
+                func.ret.span,
+                "a function cannot return a struct with a clock field (UPPAAL's type checker refuses it too)",
+                "return type",
+            )),
             Ok(shape) => {
                 self.ret_place = shape.map(|s| self.struct_local(&s, &mut std::iter::empty()));
                 self.block(&func.body)
@@ -130,7 +136,8 @@ impl Exec<'_> {
     /// A local of a struct shape, its scalars taken from `init` in order.
     fn struct_local(&mut self, shape: &Shape, init: &mut dyn Iterator<Item = Expr>) -> Place {
         match shape {
-            Shape::Scalar { .. } => {
+            // (a struct with a clock field is no local, nor a returned value: refused above)
+            Shape::Scalar { .. } | Shape::Clock => {
                 self.slots.push(init.next().unwrap_or(Expr::Int(0)));
                 Place::Local(self.slots.len() - 1)
             }
@@ -225,6 +232,14 @@ impl Exec<'_> {
             Stmt::Block(b) => self.block(b)?,
             Stmt::Local { ty, vars } if self.struct_type(ty)?.is_some() => {
                 let shape = self.struct_type(ty)?.expect("a struct");
+                if shape.has_clock() {
+                    return Err(self.err(
+                        "E0806",
+                        ty.span,
+                        "a local struct with a clock field (a local clock) is outside the subset",
+                        "local",
+                    ));
+                }
                 for v in vars {
                     let mut shape = (*shape).clone();
                     for n in self.local_sizes(&v.dims)?.into_iter().rev() {

@@ -101,6 +101,8 @@ pub enum Shape {
         hi: i64,
         boolean: bool,
     },
+    /// A clock field.
+    Clock,
     Arr(usize, Box<Shape>),
     Struct(Vec<(String, Shape)>),
 }
@@ -109,9 +111,19 @@ impl Shape {
     /// How many scalars it holds.
     pub fn size(&self) -> usize {
         match self {
-            Shape::Scalar { .. } => 1,
+            Shape::Scalar { .. } | Shape::Clock => 1,
             Shape::Arr(n, s) => n * s.size(),
             Shape::Struct(fs) => fs.iter().map(|(_, s)| s.size()).sum(),
+        }
+    }
+
+    /// Whether it holds a clock (a struct with a clock field).
+    pub fn has_clock(&self) -> bool {
+        match self {
+            Shape::Scalar { .. } => false,
+            Shape::Clock => true,
+            Shape::Arr(_, s) => s.has_clock(),
+            Shape::Struct(fs) => fs.iter().any(|(_, s)| s.has_clock()),
         }
     }
 }

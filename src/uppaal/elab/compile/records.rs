@@ -19,7 +19,7 @@ pub(super) type Whole = (Vec<Term>, Place, Ty);
 pub(super) fn returns_record(f: &Func, frame: &Frame) -> Option<Ty> {
     match &f.ret.base {
         ast::Base::Named(n) => match frame.get(n) {
-            Some(Sym::Struct(s)) => Some(Ty::of(s)),
+            Some(Sym::Struct(s)) => Ty::of(s),
             _ => None,
         },
         _ => None,
