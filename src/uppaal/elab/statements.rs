@@ -2,18 +2,18 @@
 //! blocks, loops unrolled at load time, and `if`s on the state merged into conditions.
 
 use super::fold::fold;
-use super::interpreter::{Exec, FrameRef};
-use super::types::{Place, R, Scope, Shape, Sym};
+use super::interpreter::{Exec, FrameRef, Operand};
+use super::types::{Place, R, Shape, Sym};
 use crate::ta::{self, Expr};
 use crate::uppaal::ast::{self, Dim, Expr as E, Init, Sp, Stmt};
-use std::collections::HashMap;
 use std::rc::Rc;
 
 const MAX_STEPS: usize = 100_000;
 const MAX_DEPTH: usize = 64;
 
 impl Exec<'_> {
-    pub(super) fn call(&mut self, f: &str, args: &[E], sp: Sp) -> R<Expr> {
+    /// A call: its value, or the struct it returns (slots of the call).
+    pub(super) fn invoke(&mut self, f: &str, args: &[E], sp: Sp) -> R<Operand> {
         let sym = self.lookup(f, sp)?;
         let Sym::Func(func, frame) = sym.clone() else {
             return Err(self.err(
@@ -54,7 +54,7 @@ impl Exec<'_> {
                 if p.by_ref || matches!(p.ty.base, ast::Base::Clock | ast::Base::Chan { .. }) {
                     self.place(a)?
                 } else if !p.dims.is_empty() || self.struct_type(&p.ty)?.is_some() {
-                    let src = self.place(a)?;
+                    let src = self.whole(a)?;
                     self.copy(&src, a.span())?
                 } else {
                     let v = fold(self.rv(a)?);
@@ -68,22 +68,40 @@ impl Exec<'_> {
             std::mem::replace(&mut self.done, Expr::Bool(false)),
             self.ret.take(),
             self.names.len(),
+            self.ret_place.take(),
         );
         self.base = self.names.len();
         self.names.extend(bound);
         self.frames.push(FrameRef::Frame(frame));
         self.calling.push((f.to_string(), sym));
         self.depth += 1;
-        let r = self.block(&func.body);
+        // a struct returned: slots of the call, zero until a `return` writes them
+        let r = match self.struct_type(&func.ret) {
+            Ok(Some(shape)) if shape.has_clock() => Err(self.err(
+                "E0811",
+                func.ret.span,
+                "a function cannot return a struct with a clock field (UPPAAL's type checker refuses it too)",
+                "return type",
+            )),
+            Ok(shape) => {
+                self.ret_place = shape.map(|s| self.struct_local(&s, &mut std::iter::empty()));
+                self.block(&func.body)
+            }
+            Err(d) => Err(d),
+        };
         self.depth -= 1;
         self.calling.pop();
         self.frames.pop();
         let ret = std::mem::replace(&mut self.ret, saved.2);
+        let whole = std::mem::replace(&mut self.ret_place, saved.4);
         self.done = saved.1;
         self.base = saved.0;
         self.names.truncate(saved.3);
         r?;
-        Ok(ret.unwrap_or(Expr::Int(0)))
+        Ok(match whole {
+            Some(p) => Operand::Whole(p),
+            None => Operand::Value(ret.unwrap_or(Expr::Int(0))),
+        })
     }
 
     /// A by-value copy of an array or a struct into fresh local slots.
@@ -118,7 +136,8 @@ impl Exec<'_> {
     /// A local of a struct shape, its scalars taken from `init` in order.
     fn struct_local(&mut self, shape: &Shape, init: &mut dyn Iterator<Item = Expr>) -> Place {
         match shape {
-            Shape::Scalar { .. } => {
+            // (a struct with a clock field is no local, nor a returned value: refused above)
+            Shape::Scalar { .. } | Shape::Clock => {
                 self.slots.push(init.next().unwrap_or(Expr::Int(0)));
                 Place::Local(self.slots.len() - 1)
             }
@@ -134,7 +153,7 @@ impl Exec<'_> {
         let vals = match init {
             None => vec![Expr::Int(0); shape.size()],
             Some(Init::Expr(e)) => {
-                let src = self.place(e)?;
+                let src = self.whole(e)?;
                 src.leaves().iter().map(|q| self.read(q, sp)).collect::<R<Vec<_>>>()?
             }
             Some(Init::List(..)) => {
@@ -208,31 +227,22 @@ impl Exec<'_> {
         match s {
             Stmt::Empty => {}
             Stmt::Expr(e) => {
-                self.rv(e)?;
+                self.operand(e)?;
             }
             Stmt::Block(b) => self.block(b)?,
             Stmt::Local { ty, vars } if self.struct_type(ty)?.is_some() => {
                 let shape = self.struct_type(ty)?.expect("a struct");
+                if shape.has_clock() {
+                    return Err(self.err(
+                        "E0806",
+                        ty.span,
+                        "a local struct with a clock field (a local clock) is outside the subset",
+                        "local",
+                    ));
+                }
                 for v in vars {
                     let mut shape = (*shape).clone();
-                    for d in v.dims.iter().rev() {
-                        let n = match d {
-                            Dim::Size(e) => match fold(self.rv(e)?) {
-                                Expr::Int(k) if k > 0 => k as usize,
-                                _ => {
-                                    return Err(self.err(
-                                        "E0811",
-                                        e.span(),
-                                        "a local array needs a constant size",
-                                        "size",
-                                    ));
-                                }
-                            },
-                            Dim::Type(t) => {
-                                let (lo, hi) = self.range(t, t.span)?;
-                                (hi - lo + 1) as usize
-                            }
-                        };
+                    for n in self.local_sizes(&v.dims)?.into_iter().rev() {
                         shape = Shape::Arr(n, Box::new(shape));
                     }
                     let init = self.struct_init(&shape, v.init.as_ref(), v.span)?;
@@ -242,34 +252,7 @@ impl Exec<'_> {
             }
             Stmt::Local { ty, vars } => {
                 for v in vars {
-                    let sizes = match &v.dims[..] {
-                        [] => Vec::new(),
-                        dims => {
-                            let scope = Scope { map: HashMap::new(), parent: None };
-                            let _ = scope;
-                            let mut out = Vec::new();
-                            for d in dims {
-                                match d {
-                                    Dim::Size(e) => match fold(self.rv(e)?) {
-                                        Expr::Int(k) if k > 0 => out.push(k as usize),
-                                        _ => {
-                                            return Err(self.err(
-                                                "E0811",
-                                                e.span(),
-                                                "a local array needs a constant size",
-                                                "size",
-                                            ));
-                                        }
-                                    },
-                                    Dim::Type(t) => {
-                                        let (lo, hi) = self.range(t, t.span)?;
-                                        out.push((hi - lo + 1) as usize);
-                                    }
-                                }
-                            }
-                            out
-                        }
-                    };
+                    let sizes = self.local_sizes(&v.dims)?;
                     if matches!(ty.base, ast::Base::Clock | ast::Base::Chan { .. }) {
                         return Err(self.err(
                             "E0806",
@@ -349,6 +332,12 @@ impl Exec<'_> {
                     "here",
                 ));
             }
+            Stmt::Return(Some(e), sp) if self.ret_place.is_some() => {
+                let src = self.whole(e)?;
+                let dst = self.ret_place.clone().expect("a struct returned");
+                self.assign_aggregate(&dst, &src, *sp)?;
+                self.done = Expr::Bool(true);
+            }
             Stmt::Return(e, _) => {
                 let v = match e {
                     Some(e) => fold(self.rv(e)?),
@@ -364,6 +353,31 @@ impl Exec<'_> {
             }
         }
         Ok(())
+    }
+
+    /// The sizes of a local array's dimensions (constants, or bounded types).
+    fn local_sizes(&mut self, dims: &[Dim]) -> R<Vec<usize>> {
+        let mut out = Vec::new();
+        for d in dims {
+            out.push(match d {
+                Dim::Size(e) => match fold(self.rv(e)?) {
+                    Expr::Int(k) if k > 0 => k as usize,
+                    _ => {
+                        return Err(self.err(
+                            "E0811",
+                            e.span(),
+                            "a local array needs a constant size",
+                            "size",
+                        ));
+                    }
+                },
+                Dim::Type(t) => {
+                    let (lo, hi) = self.range(t, t.span)?;
+                    (hi - lo + 1) as usize
+                }
+            });
+        }
+        Ok(out)
     }
 
     fn local_tree(&mut self, sizes: &[usize], init: &Expr) -> Place {
