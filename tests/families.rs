@@ -106,3 +106,28 @@ fn a_folder_without_problems_is_e1131() {
     assert!(String::from_utf8_lossy(&out.stderr).contains("E1131"));
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// The families' problems that PLATINUm plans and tgac refused (issue 21, item 7;
+/// docs/families.md, *Why the others do not plan*): traffic's two lights, whose fixed
+/// cycles cannot both end at the horizon, plan with their timelines ending before it
+/// (was E0903); fbt `backup` has consistent plans but none dynamically controllable
+/// (E0905, was E0903 "no plan exists"). (family, folder, outcome, verdict, code)
+#[test]
+fn the_families_that_platinum_plans_are_planned_or_told_apart() {
+    let cases = [
+        ("traffic", "traffic", "planned", "controllable", None),
+        ("fbt", "fbt/domains/backup", "no_plan", "", Some("E0905")),
+    ];
+    for (name, folder, outcome, verdict, code) in cases {
+        let Some(dir) = family(name) else { return };
+        let dir = if name == "fbt" { dir.join("domains/backup") } else { dir };
+        let survey: serde_json::Value =
+            serde_json::from_str(&bench(&dir, &["--timeout", "20", "--format", "json"])).unwrap();
+        let rows = survey["rows"].as_array().unwrap();
+        assert_eq!(rows.len(), 1, "{folder}: {rows:?}");
+        let r = &rows[0];
+        assert_eq!(r["outcome"], outcome, "{folder}: {r}");
+        assert_eq!(r["verdict"], verdict, "{folder}: {r}");
+        assert_eq!(r["reason"]["code"].as_str(), code, "{folder}: {r}");
+    }
+}

@@ -152,6 +152,7 @@ fn tightens_only(c: &Choice) -> bool {
             | Choice::BindExisting(..)
             | Choice::HeadZero(_)
             | Choice::TailHorizon(_)
+            | Choice::TailOpen(_)
     )
 }
 

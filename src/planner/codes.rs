@@ -30,7 +30,11 @@ pub const CODES: &[CodeInfo] = &[
                       problem element whose bounds cannot hold (with a fact on a value whose end \
                       nature decides, nature ends it within the fact's bounds and the value's \
                       duration together), or facts of a timeline that no order their bounds \
-                      allow can place one after the other.",
+                      allow can place one after the other. With values whose end nature \
+                      decides, the search keeps every partial plan consistent at nature's longest \
+                      and shortest durations; E0903 then says that a search without nature found \
+                      no consistent plan either (or that it stopped at its limit), and E0905 \
+                      that it found one.",
     },
     CodeInfo {
         code: "E0904",
@@ -47,7 +51,11 @@ pub const CODES: &[CodeInfo] = &[
         explanation: "The planner found consistent plans, but none that is dynamically \
                       controllable with the values that nature decides (`--uncontrollable` and the \
                       domain's `<u>` values), within the limits. The message says how many \
-                      consistent plans were rejected and why. `--accept-uncontrollable` takes the \
+                      consistent plans were rejected and why, or, when no complete plan held at \
+                      nature's longest and shortest durations (the search was exhausted), that a \
+                      search without nature found a consistent plan: nature's durations are what \
+                      rules out every plan (PLATINUm, which checks only pseudo-controllability, \
+                      would take that one). `--accept-uncontrollable` takes the \
                       first consistent plan instead, as PLATINUm does.",
     },
     CodeInfo {

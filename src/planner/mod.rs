@@ -13,6 +13,7 @@ mod children;
 mod chunks;
 mod codes;
 pub mod controllability;
+mod diagnosis;
 mod facts;
 pub mod model;
 mod output;
@@ -108,6 +109,7 @@ pub struct Outcome {
 /// Plans `model` (see the module documentation).
 pub fn plan(model: &Model, opts: &mut Options) -> Outcome {
     let started = Instant::now();
+    let base = model;
     let mut with_nature;
     let model = if opts.accept_uncontrollable {
         model
@@ -156,6 +158,14 @@ pub fn plan(model: &Model, opts: &mut Options) -> Outcome {
     if let Ok(first) = result {
         result = Ok(search.more_slack(root, first));
     }
+    let nodes = search.stats.nodes;
+    if let Err(d) = &mut result
+        && exhausted(d)
+        && model.nature.is_some()
+        && let Some(probe) = without_nature(base, opts, nodes, started)
+    {
+        diagnosis::explain_exhausted(&probe, &mut d[0]);
+    }
     stats.seconds = started.elapsed().as_secs_f64();
     match result {
         Ok(p) => Outcome { plan: Some(p), stats, diagnostics: diags },
@@ -164,6 +174,36 @@ pub fn plan(model: &Model, opts: &mut Options) -> Outcome {
             Outcome { plan: None, stats, diagnostics: diags }
         }
     }
+}
+
+/// The search of `base` (the model without nature) that tells an exhausted search's
+/// E0903 from E0905 (`planner::diagnosis`): the first consistent plan, within `nodes`
+/// partial plans (at least [`diagnosis::MIN_PROBE_NODES`]) and the time left since
+/// `started`; none when no time is left.
+fn without_nature(
+    base: &Model,
+    opts: &Options,
+    nodes: u64,
+    started: Instant,
+) -> Option<diagnosis::Probe> {
+    let mut probe = Options {
+        timeout: opts.timeout.map(|t| t.saturating_sub(started.elapsed())),
+        max_nodes: Some(nodes.max(diagnosis::MIN_PROBE_NODES)),
+        max_memory: opts.max_memory,
+        accept_uncontrollable: true,
+        no_slack_search: true,
+        name: opts.name.clone(),
+        ..Options::default()
+    };
+    if probe.timeout.is_some_and(|t| t.is_zero()) {
+        return None;
+    }
+    let out = plan(base, &mut probe);
+    Some(diagnosis::Probe {
+        tokens: out.plan.as_ref().map(|p| p.plan.tokens().count()),
+        nodes: out.stats.nodes,
+        exhausted: out.diagnostics.iter().any(|e| e.code == "E0903" || e.code == "E0910"),
+    })
 }
 
 /// Whether a search ended because it had no node left (E0903, E0905), not at a limit.
@@ -458,7 +498,10 @@ impl Search<'_, '_, '_> {
             };
             let mut frame = self.frame(&node, flaw);
             match self.next_child(&mut frame) {
-                None => self.dead_end(&node, flaw, stack.len()),
+                None => match self.open_tail(&node, flaw) {
+                    Some(n) => current = Some(n),
+                    None => self.dead_end(&node, flaw, stack.len()),
+                },
                 Some(first) => {
                     current = Some(first);
                     if !frame.is_empty() {
@@ -477,6 +520,17 @@ impl Search<'_, '_, '_> {
         let frame = Frame::new(model, node, flaw, rank, &mut ties);
         self.stats.nodes += frame.len() as u64;
         frame
+    }
+
+    /// A tail none of whose resolvers holds: the timeline ends with its last token
+    /// ([`Choice::TailOpen`]), as PLATINUm's plans end (it completes only the gaps
+    /// between a timeline's tokens, never up to the horizon). Two traffic lights whose
+    /// fixed cycles cannot both end at the horizon plan so; where a tail resolver
+    /// holds, nothing changes.
+    fn open_tail(&mut self, node: &Node, flaw: Flaw) -> Option<Node> {
+        let Flaw::Tail(sv) = flaw else { return None };
+        self.stats.nodes += 1;
+        node.apply(self.model, &Choice::TailOpen(sv))
     }
 
     fn next_child(&mut self, frame: &mut Frame) -> Option<Node> {

@@ -133,6 +133,10 @@ pub enum Choice {
     Connect(SvId, usize, Vec<ValueId>),
     TailHorizon(SvId),
     TailPath(SvId, Vec<ValueId>),
+    /// The timeline ends with its last token, before the horizon if need be: PLATINUm's
+    /// reading, which completes only the gaps between a timeline's tokens. Tried only
+    /// where every other resolver of the tail fails (`Search::run`).
+    TailOpen(SvId),
     /// Use `a` ends before use `b` starts.
     Precede(usize, usize),
 }

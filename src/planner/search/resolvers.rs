@@ -103,6 +103,10 @@ impl Node {
                 let e = self.toks[last].end;
                 self.restrict(e, Interval::exactly(m.horizon)).map_err(|_| Fail)
             }
+            Choice::TailOpen(sv) => {
+                self.tail_done[*sv] = true;
+                Ok(())
+            }
             Choice::TailPath(sv, path) => {
                 let last = *self.seqs[*sv].last().ok_or(Fail)?;
                 let goal = self.toks[last].goal;
