@@ -168,8 +168,8 @@ fn resource_plans_are_decided_by_the_resource_observer() {
 /// A plan with a resource timeline, as `tgac plan` writes it, reads back and writes the
 /// same text; the zone solver finds the planner's ordered plan controllable (its
 /// precedence moved onto the welds, the resource observer counting the welds) and
-/// refuses a plan with no resource timeline (E0526); PLATINUm's text keeps the
-/// precedence between the welds.
+/// refuses a plan with no resource timeline where none can be derived (E0526); PLATINUm's
+/// text keeps the precedence between the welds.
 #[test]
 fn a_plan_with_resources_round_trips_and_the_zones_agree() {
     let dir = Path::new(ROOT).join("tests/planner");
@@ -190,13 +190,16 @@ fn a_plan_with_resources_round_trips_and_the_zones_agree() {
     let (rc, out, err) = zones(planned.to_str().unwrap());
     assert_eq!(rc, 0, "{err}");
     assert!(out.starts_with("controllable"), "{out}");
-    // what the automata cannot model: no resource timeline; no observer in plan2tiga
-    for (file, encoding) in
-        [("two_arms_no_resource.tplan", "paper"), ("two_arms_ordered.tplan", "plan2tiga")]
-    {
-        let plan = dir.join(file).display().to_string();
+    // what the automata cannot model: no resource timeline, and none derived (W0334); no
+    // observer in plan2tiga
+    for (domain, file, encoding) in [
+        ("two_arms_choice.ddl", "two_arms_choice.plan", "paper"),
+        ("two_arms.ddl", "two_arms_ordered.tplan", "plan2tiga"),
+    ] {
+        let (dom, plan) = (dir.join(domain), dir.join(file));
+        let (dom, plan) = (dom.to_str().unwrap(), plan.to_str().unwrap());
         let (rc, _, err) =
-            tgac(&["solve", &dom, &plan, "--algorithm", "zones", "--encoding", encoding]);
+            tgac(&["solve", dom, plan, "--algorithm", "zones", "--encoding", encoding]);
         assert_ne!(rc, 0, "{file}: {err}");
         assert!(err.contains("E0526"), "{file}: {err}");
     }
@@ -206,6 +209,45 @@ fn a_plan_with_resources_round_trips_and_the_zones_agree() {
     assert_eq!(rc, 0, "{err}");
     let text = std::fs::read_to_string(&platinum).unwrap();
     assert!(text.contains("Left.arm 6 BEFORE [0, infty] Right.arm 7"), "{text}");
+}
+
+/// PLATINUm's plan text has no resource timelines (docs/resources.md, *Resources in
+/// PLATINUm's plans*): every `tests/planner/*.plan` with a line `// unit: FILE` is the plan
+/// of that unit file without its resource timeline. Its resource tokens are derived from
+/// the synchronizations (N0334), and then `tgac check` finds the same profile errors as on
+/// the unit plan, and `tgac solve` (zones, auto) gives the same verdict.
+#[test]
+fn platinum_plans_with_derived_resources_decide_as_their_unit_plans() {
+    let dir = Path::new(ROOT).join("tests/planner");
+    let mut n = 0;
+    for e in std::fs::read_dir(&dir).unwrap() {
+        let path = e.unwrap().path();
+        let text = std::fs::read_to_string(&path).unwrap();
+        let header = |key: &str| text.lines().find_map(|l| l.strip_prefix(key)).map(str::trim);
+        let Some(unit) = header("// unit: ") else { continue };
+        let dom = dir.join(header("// domain: ").unwrap()).display().to_string();
+        let (plan, unit) = (path.display().to_string(), dir.join(unit).display().to_string());
+        let codes = |p: &str| {
+            let (_, _, err) = tgac(&["check", &dom, p, "--error-format", "json"]);
+            let v: Vec<&str> = ["E0332", "E0333", "N0334", "W0332"]
+                .into_iter()
+                .filter(|c| err.contains(&format!("\"{c}\"")))
+                .collect();
+            (v, err)
+        };
+        let ((mine, err), (theirs, _)) = (codes(&plan), codes(&unit));
+        assert!(mine.contains(&"N0334") && !mine.contains(&"W0332"), "{plan}: {err}");
+        let mine: Vec<&str> = mine.into_iter().filter(|c| *c != "N0334").collect();
+        assert_eq!(mine, theirs, "{plan}: the profile's errors as on {unit}");
+        for algorithm in ["zones", "auto"] {
+            let (rc, a, err) = tgac(&["solve", &dom, &plan, "--algorithm", algorithm]);
+            let (_, b, _) = tgac(&["solve", &dom, &unit, "--algorithm", algorithm]);
+            assert_eq!(rc, 0, "{plan}: {err}");
+            assert_eq!(a.lines().next(), b.lines().next(), "{plan} ({algorithm}) vs {unit}");
+        }
+        n += 1;
+    }
+    assert!(n >= 6, "{n} plans");
 }
 
 #[test]

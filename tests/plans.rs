@@ -315,8 +315,9 @@ fn every_code_of_plans_and_stn_is_tested() {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/plans");
     let all: String =
         plan_files(&dir).iter().map(|p| std::fs::read_to_string(p).unwrap()).collect();
-    // E0332, E0333, W0332 (plans with resources) by tests/planner.rs
-    let tested_elsewhere = ["E0314", "E0330", "E0332", "E0333", "W0332"];
+    // E0332, E0333, W0332, N0334, W0334 (plans with resources) by tests/planner.rs
+    // and src/plan/derive.rs
+    let tested_elsewhere = ["E0314", "E0330", "E0332", "E0333", "W0332", "N0334", "W0334"];
     for c in plan::CODES.iter().chain(tgac::ir::stn::CODES) {
         assert!(
             all.contains(c.code) || tested_elsewhere.contains(&c.code),

@@ -184,11 +184,12 @@ fn platinum_library(loaded: &Loaded) -> RelationLibrary {
     }
 }
 
-fn add_plan(plan: ir::Plan, session: &mut Session, loaded: &mut Loaded) {
+fn add_plan(mut plan: ir::Plan, session: &mut Session, loaded: &mut Loaded) {
     let domain = find_domain(&plan, loaded);
     let ground = domain.and_then(|i| ground_domain(i, session, loaded));
     match ground {
         Some(dom) => {
+            session.report(plan::derive_resources(&mut plan, dom));
             let mut diags = plan::check(&plan, dom);
             if session.profile_by_game {
                 diags.retain(|d| d.code != "E0332" && d.code != "E0333");

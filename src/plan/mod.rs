@@ -5,11 +5,15 @@
 //! - [`write_platinum`], [`write_unit`]: a plan in either syntax;
 //! - [`check_structure`], [`resolve`], [`check`], [`check_alone`]: the checks, and the
 //!   mapping of a plan onto its domain ([`ResolvedPlan`]) that lowering needs;
+//! - [`derive_resources`]: the resource tokens a plan without resource timelines (PLATINUm's
+//!   text) implies through the domain's synchronizations;
 //! - [`platinum_relations`]: the relation names PLATINUm plans use.
 //!
 //! See `docs/plans.md` for both syntaxes and the meaning of a token.
 
+mod amounts;
 mod check;
+mod derive;
 mod ids;
 mod network;
 mod overlap;
@@ -27,6 +31,7 @@ mod write_unit;
 pub use check::{
     ResolvedPlan, check, check_alone, check_structure, resolve, split_value, value_bound,
 };
+pub use derive::derive_resources;
 pub use ids::{identifier, platinum_ids, unit_ids};
 pub use overlap::forced_overlap;
 pub use platinum::{fmt as platinum_fmt, tree as platinum_tree};
@@ -276,7 +281,35 @@ pub const CODES: &[CodeInfo] = &[
                       of it, so nothing says which tokens use it: its profile is not checked. \
                       PLATINUm's plan text lists state variables only (its plan writer keeps \
                       resources in a separate profile); tgac's PLAN unit, and the plans `tgac \
-                      plan` writes in it, hold resource timelines.",
+                      plan` writes in it, hold resource timelines. When the tokens' uses of it \
+                      can be derived from the synchronizations, they are (N0334) and this \
+                      warning is not given; W0334 says why they could not.",
+    },
+    CodeInfo {
+        code: "N0334",
+        title: "resource tokens derived from the synchronizations",
+        explanation: "The plan has no timeline of a resource that the domain's synchronizations \
+                      use (PLATINUm's plan text never has one), so tgac derives it as PLATINUm \
+                      does: each token of a value whose synchronization asks \
+                      `R.REQUIREMENT(?a)` (or PRODUCTION, CONSUMPTION) gets one such token of \
+                      R, related to it as the synchronization says, its amount from the \
+                      synchronization's constant, binding or parameter constraints (with the \
+                      token's ground parameters). An amount the plan does not fix on a \
+                      renewable resource is taken at its largest, the worst case. The profile \
+                      is then checked (E0332, E0333) and the automata's resource observer \
+                      counts the derived tokens. The note lists them (docs/resources.md).",
+    },
+    CodeInfo {
+        code: "W0334",
+        title: "a resource's tokens cannot be derived from the synchronizations",
+        explanation: "The plan has no timeline of a resource the synchronizations use, and for \
+                      one of its tokens the plan does not determine what the synchronization \
+                      asks of the resource: the synchronization has several bodies that ask \
+                      different things of it, the amount of a PRODUCTION or CONSUMPTION has a \
+                      range (no amount is the worst case for both bounds of the level), or a \
+                      use is related to a target of the body (the plan does not say which of \
+                      its tokens that is). The resource then gets no timeline and its profile \
+                      is not checked (W0332). Give the resource timeline in a tgac PLAN unit.",
     },
 ];
 
@@ -285,7 +318,7 @@ mod tests {
     #[test]
     fn codes_are_in_the_plan_range() {
         for c in super::CODES {
-            assert!(c.code.starts_with("E03") || c.code.starts_with("W03"), "{}", c.code);
+            assert!(["E03", "W03", "N03"].iter().any(|p| c.code.starts_with(p)), "{}", c.code);
         }
     }
 }
