@@ -250,6 +250,62 @@ fn platinum_plans_with_derived_resources_decide_as_their_unit_plans() {
     assert!(n >= 6, "{n} plans");
 }
 
+/// The GECKO concurrency problems of PLATINUm's families (`$TGAC_CORPUS`; skipped when
+/// unset), whose channels' requirements come from several timelines: the plan `tgac plan`
+/// writes in PLATINUm's text (no resource timeline) gets as many requirements derived as
+/// its unit plan holds, checks safe and decides as the unit plan; without the precedences
+/// between channels that the planner posted, the derived profile is overloaded (E0332).
+#[test]
+fn gecko_plans_in_platinum_text_derive_their_requirements() {
+    let Some(corpus) = std::env::var_os("TGAC_CORPUS") else {
+        eprintln!("skipped: TGAC_CORPUS is unset (the shared corpus holds PLATINUm's families)");
+        return;
+    };
+    let families = Path::new(&corpus).join("platinum/families");
+    // (folder, problem, whether the planner orders channels apart)
+    let cases = [
+        ("gecko/domains/aixia15/full_concurrency", "GECKO_g1.pdl", false),
+        ("gecko/domains/aixia15/full_concurrency", "GECKO_g4.pdl", true),
+        ("ips15/dom/GECKO/CONCURRENCY_FULL", "GECKO_g4.pdl", true),
+    ];
+    for (folder, problem, ordered) in cases {
+        let dir = families.join(folder);
+        let dom = dir.join("GECKO_flex10.ddl").display().to_string();
+        let problem = dir.join(problem).display().to_string();
+        let name = format!("{folder}/{problem}");
+        let (platinum, unit) = (tmp("gecko.plan"), tmp("gecko.tplan"));
+        for (out, to) in [(&platinum, "platinum"), (&unit, "tgac")] {
+            let out = out.to_str().unwrap();
+            let (rc, _, err) =
+                tgac(&["plan", &dom, &problem, "-o", out, "--to", to, "--timeout", "30"]);
+            assert_eq!(rc, 0, "{name}: {err}");
+        }
+        let requirements = std::fs::read_to_string(&unit).unwrap().matches("REQUIREMENT(").count();
+        let (p, u) = (platinum.to_str().unwrap(), unit.to_str().unwrap());
+        let (rc, _, err) = tgac(&["check", &dom, p, "--error-format", "json"]);
+        assert_eq!(rc, 0, "{name}: {err}");
+        let derived = format!("{requirements} resource token");
+        assert!(err.contains("\"N0334\"") && err.contains(&derived), "{name}: {err}");
+        assert!(!err.contains("W0332") && !err.contains("E0332"), "{name}: {err}");
+        let (_, a, err) = tgac(&["solve", &dom, p]);
+        let (_, b, _) = tgac(&["solve", &dom, u]);
+        assert!(a.starts_with("controllable"), "{name}: {a} {err}");
+        assert_eq!(a.lines().next(), b.lines().next(), "{name}");
+        let text = std::fs::read_to_string(&platinum).unwrap();
+        let unordered: String = text
+            .lines()
+            .filter(|l| !(l.contains("BEFORE [0, infty]") && l.matches("TM_Channel").count() == 2))
+            .map(|l| format!("{l}\n"))
+            .collect();
+        assert_eq!(unordered != text, ordered, "{name}: the planner's precedences");
+        let bare = tmp("gecko_unordered.plan");
+        std::fs::write(&bare, unordered).unwrap();
+        let (rc, _, err) = tgac(&["check", &dom, bare.to_str().unwrap(), "--error-format", "json"]);
+        assert_eq!(rc, i32::from(ordered), "{name}: {err}");
+        assert_eq!(err.contains("\"E0332\""), ordered, "{name}: {err}");
+    }
+}
+
 #[test]
 fn timeout_ends_cleanly_with_its_own_message() {
     let problem = format!("{ROOT}/examples/rover/rover_1p1w.pdl");

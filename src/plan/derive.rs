@@ -290,8 +290,9 @@ fn derived(plan: &Plan, name: &str, lines: &[String], worst: &[String]) -> Diagn
     let mut d = Diagnostic::warning(
         "N0334",
         format!(
-            "the plan has no timeline of the resource {name}: {} resource tokens derived from the domain's synchronizations",
-            lines.len()
+            "the plan has no timeline of the resource {name}: {} resource token{} derived from the domain's synchronizations",
+            lines.len(),
+            if lines.len() == 1 { "" } else { "s" }
         ),
     )
     .note(format!("derived: {}", list.join("; ")));
