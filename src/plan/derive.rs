@@ -58,12 +58,11 @@ pub fn derive_resources(plan: &mut Plan, domain: &Domain) -> Vec<Diagnostic> {
     let mut diags = Vec::new();
     for r in missing {
         match derive_one(plan, domain, &resolved, r) {
-            Ok(Some((tl, relations, note))) => {
+            Ok((tl, relations, note)) => {
                 plan.resources.push(tl);
                 plan.resource_relations.extend(relations);
                 diags.push(note);
             }
-            Ok(None) => {}
             Err(d) => diags.push(d),
         }
     }
@@ -77,14 +76,14 @@ pub(super) fn used_by_syncs(domain: &Domain, r: ResId) -> bool {
 
 type Derived = (PlanTimeline, Vec<Relation>, Diagnostic);
 
-/// The timeline of resource `r` for `plan`, its relations and N0334; `None` when no
-/// token of the plan uses it; W0334 when one's uses cannot be derived.
+/// The timeline of resource `r` for `plan` (empty when no token of the plan uses it), its
+/// relations and N0334; W0334 when a token's uses cannot be derived.
 fn derive_one(
     plan: &Plan,
     domain: &Domain,
     resolved: &ResolvedPlan,
     r: ResId,
-) -> Result<Option<Derived>, Diagnostic> {
+) -> Result<Derived, Diagnostic> {
     let res = &domain.resources[r];
     let name = res.qualified_name();
     let base = plan.token_count() + plan.resource_tokens().count();
@@ -138,9 +137,6 @@ fn derive_one(
             }
         }
     }
-    if tokens.is_empty() {
-        return Ok(None);
-    }
     let note = derived(plan, &name, &lines, &worst);
     let tl = PlanTimeline {
         name,
@@ -148,7 +144,7 @@ fn derive_one(
         tokens,
         origin: Origin::generated("resource timeline derived from the synchronizations"),
     };
-    Ok(Some((tl, relations, note)))
+    Ok((tl, relations, note))
 }
 
 /// What body `b` asks of resource `r` for a trigger of value `trigger` with ground
@@ -295,7 +291,10 @@ fn derived(plan: &Plan, name: &str, lines: &[String], worst: &[String]) -> Diagn
             if lines.len() == 1 { "" } else { "s" }
         ),
     )
-    .note(format!("derived: {}", list.join("; ")));
+    .note(match list.is_empty() {
+        true => "no token of the plan asks it: the timeline is empty".to_string(),
+        false => format!("derived: {}", list.join("; ")),
+    });
     if !worst.is_empty() {
         d = d.note(format!(
             "amounts the plan does not fix, the largest taken (the worst case for a renewable resource): {}",
@@ -460,6 +459,20 @@ mod tests {
             amounts: &[],
             says: "related to `i`, a target",
             profile: "W0332",
+        },
+        Case {
+            what: "no token that asks the resource",
+            domain: || file("two_arms.ddl"),
+            plan: || {
+                let text = file("two_arms_no_resource.tplan");
+                let keep =
+                    |l: &&str| !["Weld", "MEETS", " t4 ", " t5 "].iter().any(|w| l.contains(w));
+                text.lines().filter(keep).map(|l| format!("{l}\n")).collect()
+            },
+            code: "N0334",
+            amounts: &[],
+            says: "no token of the plan asks it",
+            profile: "",
         },
         Case {
             what: "a production and a consumption",

@@ -13,8 +13,9 @@
 //!   consumption starts, every consumption that may come before it has happened and only
 //!   the productions that surely end before it; before a production, the converse. The
 //!   level must stay within `[min, max]` in every execution;
-//! - a domain whose synchronizations use a resource, and a plan with no timeline of it,
-//!   cannot be checked for that resource (W0332: PLATINUm's plan text has none).
+//! - a domain whose synchronizations use a resource, and a plan with no timeline of it
+//!   even after [`derive_resources`](super::derive_resources) (W0334 says why), cannot be
+//!   checked for that resource (W0332: PLATINUm's plan text has none).
 
 use crate::diagnostic::Diagnostic;
 use crate::ir::stn::{PointId, Stn};
@@ -43,7 +44,7 @@ pub fn check_profile(plan: &Plan, domain: &Domain, stn: &Stn) -> Vec<Diagnostic>
                         "W0332",
                         format!("the plan has no timeline of the resource {}: its profile is not checked", res.qualified_name()),
                     )
-                    .note("the domain's synchronizations use it; PLATINUm's plan text lists state variables only (docs/resources.md)");
+                    .note("the domain's synchronizations use it, and its tokens could not be derived from them (W0334); PLATINUm's plan text lists state variables only (docs/resources.md)");
                 diags.push(match plan.origin.span {
                     Some(s) => d.at(s, "no resource timeline in this plan"),
                     None => d,
