@@ -236,7 +236,7 @@ fn check(a: &mut Analysis) {
     }
 }
 
-fn add_plan(a: &mut Analysis, plan: ir::Plan) {
+fn add_plan(a: &mut Analysis, mut plan: ir::Plan) {
     let domain = if plan.domain.is_empty() {
         (a.hirs.len() == 1).then_some(0)
     } else {
@@ -251,7 +251,11 @@ fn add_plan(a: &mut Analysis, plan: ir::Plan) {
     }
     let ground = domain.and_then(|i| a.domains[i].as_ref());
     let diags = match ground {
-        Some(dom) => crate::plan::check(&plan, dom),
+        Some(dom) => {
+            let mut diags = crate::plan::derive_resources(&mut plan, dom);
+            diags.extend(crate::plan::check(&plan, dom));
+            diags
+        }
         None => crate::plan::check_alone(&plan),
     };
     let failed = crate::diagnostic::has_errors(&diags);

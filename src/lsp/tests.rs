@@ -191,3 +191,21 @@ fn a_platinum_plan_finds_the_domain_opened_after_it() {
     assert_eq!(decl.span.file, crate::source::FileId(1));
     assert!(!crate::diagnostic::has_errors(&a.diagnostics), "{:?}", a.diagnostics);
 }
+
+#[test]
+fn a_platinum_plan_gets_the_resource_tokens_its_synchronizations_imply() {
+    let domain = include_str!("../../tests/planner/two_arms.ddl");
+    let dir = "file:///t/";
+    let cases = [
+        (include_str!("../../tests/planner/two_arms_overlap.plan"), &["N0334", "E0332"][..]),
+        (include_str!("../../tests/planner/two_arms_ordered.plan"), &["N0334"][..]),
+    ];
+    for (plan, codes) in cases {
+        let doc = Doc { uri: format!("{dir}p.plan").parse().unwrap(), text: plan.into() };
+        let ddl = Doc { uri: format!("{dir}d.ddl").parse().unwrap(), text: domain.into() };
+        let a = analysis::analyse(&doc, &[ddl], &Nothing);
+        let found: Vec<&str> = a.diagnostics.iter().map(|d| d.code.as_str()).collect();
+        assert_eq!(found, codes, "{:?}", a.diagnostics);
+        assert_eq!(a.plans[0].plan.resources.len(), 1, "the derived timeline is the plan's");
+    }
+}
