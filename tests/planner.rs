@@ -131,7 +131,9 @@ fn resource_profiles_are_checked() {
 /// `// zones: VERDICT` gets that verdict from `tgac solve --algorithm zones`, and with
 /// `// auto: PATH` is solved by `--algorithm auto` on that path (`zones` or `stnu`), with
 /// the same verdict and the note N0706 that says why; the controller of a controllable
-/// one runs under `tgac simulate`.
+/// one runs under `tgac simulate`; `--encoding plan2tiga`, with its own resource
+/// observer, gives the same verdict. The `arms_during*` plans' requirements equal no
+/// state variable's token: each gets a token automaton of its own.
 #[test]
 fn resource_plans_are_decided_by_the_resource_observer() {
     let dir = Path::new(ROOT).join("tests/planner");
@@ -147,6 +149,10 @@ fn resource_plans_are_decided_by_the_resource_observer() {
         assert_eq!(rc, 0, "{plan}: {err}");
         assert_eq!(out.lines().next(), Some(verdict), "{plan}: {out}");
         assert!(out.contains("use_") || out.contains("low_"), "{plan}: the counters shown: {out}");
+        let (rc, out, err) =
+            tgac(&["solve", &dom, plan, "--algorithm", "zones", "--encoding", "plan2tiga"]);
+        assert_eq!(rc, 0, "{plan}: {err}");
+        assert_eq!(out.lines().next(), Some(verdict), "{plan} under plan2tiga: {out}");
         if verdict == "controllable" {
             for nature in ["random", "adversarial", "latest"] {
                 let (rc, out, err) =
@@ -162,7 +168,7 @@ fn resource_plans_are_decided_by_the_resource_observer() {
         assert!(err.contains("N0706") && err.contains(why), "{plan}: {err}");
         n += 1;
     }
-    assert!(n >= 4, "{n} plans");
+    assert!(n >= 7, "{n} plans");
 }
 
 /// A plan with a resource timeline, as `tgac plan` writes it, reads back and writes the
@@ -190,9 +196,9 @@ fn a_plan_with_resources_round_trips_and_the_zones_agree() {
     let (rc, out, err) = zones(planned.to_str().unwrap());
     assert_eq!(rc, 0, "{err}");
     assert!(out.starts_with("controllable"), "{out}");
-    // what the automata cannot model: no resource timeline; no observer in plan2tiga
+    // what the automata cannot model: no resource timeline, in either encoding
     for (file, encoding) in
-        [("two_arms_no_resource.tplan", "paper"), ("two_arms_ordered.tplan", "plan2tiga")]
+        [("two_arms_no_resource.tplan", "paper"), ("two_arms_no_resource.tplan", "plan2tiga")]
     {
         let plan = dir.join(file).display().to_string();
         let (rc, _, err) =
@@ -352,4 +358,22 @@ fn the_gap_bound_counts_natures_longest_durations_where_nature_is_at_its_maximum
     assert_eq!(m.gap_lower_bound(sv, at, at), Some(10));
     assert_eq!(m.gap_lower_bound_at_max(sv, at, at), Some(30));
     assert_eq!(m.gap_lower_bound_at_max(sv, at, going), Some(0));
+}
+
+/// A resource token that equals no state variable's token is run by the zones'
+/// controller, on its own token automaton: `tgac simulate` takes it for the ordered
+/// plan whose profile is safe, and `--controller stnu` says why the dispatcher does not
+/// run it (E1009).
+#[test]
+fn a_resource_token_of_its_own_is_run_by_the_zones_controller() {
+    let dir = Path::new(ROOT).join("tests/planner");
+    let dom = dir.join("arms_during.ddl").display().to_string();
+    let plan = dir.join("arms_during_ordered.tplan").display().to_string();
+    let (rc, out, err) = tgac(&["simulate", &dom, &plan, "--runs", "3"]);
+    assert_eq!(rc, 0, "{err}");
+    assert!(out.contains("3 runs, every constraint met"), "{out}");
+    let (rc, _, err) =
+        tgac(&["simulate", &dom, &plan, "--controller", "stnu", "--error-format", "json"]);
+    assert_ne!(rc, 0, "{err}");
+    assert!(err.contains("E1009") && err.contains("q0"), "{err}");
 }

@@ -44,6 +44,9 @@ pub fn stnu_controller(
     if !unsafe_profile.is_empty() {
         return Stnu::NotStnu(unsafe_profile);
     }
+    if let Some(d) = own_resource_token(plan) {
+        return Stnu::NotStnu(vec![d]);
+    }
     let rec = match stnu::recognise(domain, plan, opts) {
         Ok(r) => r,
         Err(reasons) => return Stnu::NotStnu(reasons),
@@ -62,6 +65,23 @@ pub fn stnu_controller(
         Ok((ctl, controllable)) => Stnu::Controller(ctl, controllable),
         Err(d) => Stnu::NotStnu(vec![d]),
     }
+}
+
+/// E1009 on the first resource token that equals no state variable's token: its start
+/// and end are its own, which the dispatcher does not run (the zones' controller does).
+fn own_resource_token(plan: &Plan) -> Option<Diagnostic> {
+    let twins = crate::plan::resource_twins(plan);
+    let (_, tok) = plan.resource_tokens().zip(twins).find(|(_, t)| t.is_none())?.0;
+    let d = Diagnostic::error(
+        "E1009",
+        format!("the STNU dispatcher does not run the resource token {}", tok.id),
+    )
+    .note("it equals no state variable's token: its start and its end are its own")
+    .help("run the zones' controller (`--controller zones`, the default for such a plan)");
+    Some(match tok.origin.span {
+        Some(span) => d.at(span, "a resource token of its own"),
+        None => d,
+    })
 }
 
 impl StnuController {

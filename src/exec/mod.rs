@@ -184,9 +184,9 @@ fn locate(plan: &Plan, g: TokenId) -> (usize, usize) {
 /// The model of `plan` over `domain` whose token ends are the controller's where
 /// `controllable` says (as a controller has them): nature's tokens get their
 /// value's duration in the domain as contingent bounds. A plan with resources is
-/// taken as the automata take it: its resource relations moved onto the state
-/// variables' tokens its resource tokens equal (`plan::project_resources`; the resource
-/// observer of the zones keeps the resources themselves within bounds).
+/// taken with its resource relations moved onto the state variables' tokens its
+/// resource tokens equal (`plan::project_resources`; the STNU dispatcher's reading, the
+/// zones' controller takes the plan as the automata do: [`zone_controller`]).
 pub fn plan_model(
     plan: &Plan,
     domain: Option<&crate::ir::Domain>,
@@ -197,7 +197,15 @@ pub fn plan_model(
         true => None,
         false => crate::plan::project_resources(plan),
     };
-    let plan = projected.as_ref().unwrap_or(plan);
+    model_of(projected.as_ref().unwrap_or(plan), domain, controllable, ticks_per_unit)
+}
+
+fn model_of(
+    plan: &Plan,
+    domain: Option<&crate::ir::Domain>,
+    controllable: &[bool],
+    ticks_per_unit: i64,
+) -> PlanModel {
     let mut resolved = domain.and_then(|d| crate::plan::resolve(plan, d).0);
     if let Some(r) = &mut resolved {
         r.controllable = controllable.to_vec();
@@ -208,7 +216,9 @@ pub fn plan_model(
 
 /// The zone controller of `strategy` (a checked strategy of `query` on `net`, the
 /// network lowered from `plan` over `domain`) and the plan's model, with
-/// `ticks_per_unit` ticks per time unit.
+/// `ticks_per_unit` ticks per time unit. A plan with resources is modelled as the
+/// automata take it (`ta::lower::automata_plan`): its resource tokens are tokens of
+/// state variables (a twin's or their own timeline's, after an unallocated interval).
 pub fn zone_controller<'n>(
     net: &'n crate::ta::Network,
     query: &crate::ta::Query,
@@ -217,9 +227,20 @@ pub fn zone_controller<'n>(
     domain: Option<&crate::ir::Domain>,
     ticks_per_unit: i64,
 ) -> Result<(PlanModel, zone::ZoneController<'n>), Diagnostic> {
+    let folded = match (plan.resources.is_empty(), domain) {
+        (false, Some(d)) => Some(crate::ta::lower::automata_plan(d, plan)),
+        _ => None,
+    };
+    let (plan, domain) = match &folded {
+        Some((p, d)) => (p, d.as_ref().or(domain)),
+        None => (plan, domain),
+    };
     let edges = zone::token_edges(net, plan)?;
     let controllable = zone::controllable_tokens(net, &edges, plan.tokens().count());
-    let model = plan_model(plan, domain, &controllable, ticks_per_unit);
+    let model = match folded {
+        Some(_) => model_of(plan, domain, &controllable, ticks_per_unit),
+        None => plan_model(plan, domain, &controllable, ticks_per_unit),
+    };
     let ctl = zone::ZoneController::new(net, query, strategy, edges, ticks_per_unit)?;
     Ok((model, ctl))
 }
@@ -464,5 +485,15 @@ way; rename the file to match its form.",
         explanation: "A simulated run took more than the step limit of moves without reaching the \
 end of the plan, or the controller waited for nature while nature had nothing left to do. A checked \
 controller always makes progress, so this is a bug of tgac. The exit status is 3.",
+    },
+    CodeInfo {
+        code: "E1009",
+        title: "the STNU dispatcher does not run resource tokens of their own",
+        explanation: "The STNU dispatcher runs the plan by its tokens' ends; a resource token \
+that equals a state variable's token is run by that token. A resource token that equals none (a \
+requirement `DURING` a token, or with start-start bounds) has a start and an end of its own, which \
+the zones' controller runs on the token's own automaton (docs/resources.md, *The resource \
+observer*) and the dispatcher does not. `tgac simulate` and `tgac execute` without `--controller \
+stnu` take the zones' controller for such a plan; use `--controller zones`.",
     },
 ];

@@ -428,12 +428,13 @@ pub const CODES: &[CodeInfo] = &[
     CodeInfo {
         code: "E0526",
         title: "resources are not modelled in the automata",
-        explanation: "The paper encoding has no resource observer yet. A plan with resource \
-                      timelines is lowered only when its profile is safe (no E0332, E0333: its \
-                      precedences keep every resource within bounds) and each resource token \
-                      EQUALS a token of a state variable, onto which its relations are moved; \
-                      otherwise, and for a plan over a domain whose synchronizations use a \
-                      resource but with no timeline of it, it is not lowered. Such a plan is \
+        explanation: "Both encodings model a plan's resource timelines with a resource observer \
+                      (docs/resources.md): bounded counters changed when each resource token \
+                      starts and ends, on the edges of the state variable's token it EQUALS or \
+                      of a token automaton of its own. What they cannot model: a plan over a \
+                      domain whose synchronizations use a resource but with no timeline of it \
+                      (PLATINUm's plan text: nothing says which of its tokens use it), and a \
+                      plan with resource timelines given without its domain. Such a plan is \
                       decided on its temporal network by the STNU path when it is an STNU.",
     },
     CodeInfo {

@@ -15,7 +15,9 @@ mod naming;
 mod options;
 pub mod paper;
 pub mod plan2tiga;
+mod plan2tiga_resources;
 pub mod resource_model;
+pub mod resource_tokens;
 
 pub use crate::plan::{names_value, names_value_of};
 pub(crate) use naming::horizon as plan_horizon;
@@ -29,19 +31,20 @@ use crate::ir::{Domain, Plan};
 /// Lowers with the encoding of `opts`. Without a domain the paper encoding reads
 /// what it needs from the plan (`paper::lower_alone`); the plan2tiga one uses the
 /// domain only for controllability when given. A plan with resource timelines gets the
-/// paper encoding's resource observer ([`resource_model`]).
+/// resource observer ([`resource_model`]) over its resource tokens as the automata take
+/// them ([`resource_tokens`]), in either encoding.
 pub fn lower(
     domain: Option<&Domain>,
     plan: &Plan,
     opts: &Options,
 ) -> (Option<Network>, Vec<Diagnostic>) {
-    let projected;
-    let (plan, counters) = match resources(domain, plan) {
-        Ok(Some((p, counters))) => {
-            projected = p;
-            (&projected, counters)
+    let folded;
+    let (domain, plan, counters) = match resources(domain, plan) {
+        Ok(Some((f, counters))) => {
+            folded = f;
+            (folded.domain.as_ref().or(domain), &folded.plan, counters)
         }
-        Ok(None) => (plan, Vec::new()),
+        Ok(None) => (domain, plan, Vec::new()),
         Err(d) => return (None, vec![d]),
     };
     let gapped;
@@ -54,16 +57,19 @@ pub fn lower(
     match (opts.encoding, domain) {
         (Encoding::Paper, Some(d)) => paper::lower_observed(d, plan, opts, counters),
         (Encoding::Paper, None) => paper::lower_alone(plan, opts),
-        (Encoding::Plan2tiga, _) if !counters.is_empty() => (
-            None,
-            vec![refused(
-                &counters[0].resource,
-                "the plan2tiga encoding has no resource observer",
-                "use the paper encoding (the default) or the STNU path",
-            )],
-        ),
-        (Encoding::Plan2tiga, d) => plan2tiga::lower(d, plan, opts),
+        (Encoding::Plan2tiga, d) => plan2tiga::lower_observed(d, plan, opts, &counters),
     }
+}
+
+/// A plan with resources as the automata take it (the executive's model of the zones'
+/// controller): its resource tokens folded into state-variable timelines
+/// ([`resource_tokens::fold`]) and its unallocated intervals made tokens, with the
+/// domain when a resource token needed a state variable of its own.
+pub fn automata_plan(domain: &Domain, plan: &Plan) -> (Plan, Option<Domain>) {
+    let f = resource_tokens::fold(domain, plan);
+    let joined = f.plan.tokens().all(|(_, t)| t.joined);
+    let plan = if joined { f.plan } else { gaps::explicit_gaps(&f.plan) };
+    (plan, f.domain)
 }
 
 fn refused(name: &str, why: &str, help: &str) -> Diagnostic {
@@ -73,16 +79,15 @@ fn refused(name: &str, why: &str, help: &str) -> Diagnostic {
 }
 
 /// A plan with resources for the automata (docs/resources.md, *The resource observer*):
-/// the plan with its resource relations moved onto the state variables' tokens that its
-/// resource tokens equal (`plan::project_resources`), and the observer's counters of
-/// those tokens' starts and ends. E0526 when that cannot be: the plan has no timeline
-/// of a resource the domain's synchronizations use (nothing says which of its tokens
-/// use it), a resource token equals no token of a state variable (no automaton starts
-/// and ends it), or there is no domain. `Ok(None)`: no resources.
+/// the plan with its resource tokens folded into state-variable timelines
+/// ([`resource_tokens::fold`]: a twin's token, or a timeline of its own), and the
+/// observer's counters of those tokens' starts and ends. E0526 when that cannot be: the
+/// plan has no timeline of a resource the domain's synchronizations use (nothing says
+/// which of its tokens use it), or there is no domain. `Ok(None)`: no resources.
 fn resources(
     domain: Option<&Domain>,
     plan: &Plan,
-) -> Result<Option<(Plan, Vec<resource_model::Counter>)>, Diagnostic> {
+) -> Result<Option<(resource_tokens::Folded, Vec<resource_model::Counter>)>, Diagnostic> {
     let used = domain.and_then(|d| {
         let r = d.syncs.iter().flat_map(|s| &s.bodies).flat_map(|b| &b.uses).next()?;
         Some(d.resources[r.resource].qualified_name())
@@ -101,9 +106,8 @@ fn resources(
     let Some(d) = domain else {
         return Err(refused(&name, "the plan's resources need their domain", help));
     };
-    let counters = resource_model::counters(plan, d).map_err(|why| refused(&name, &why, help))?;
-    match crate::plan::project_resources(plan) {
-        Some(p) => Ok(Some((p, counters))),
-        None => Err(refused(&name, "a resource token equals no token of a state variable", help)),
-    }
+    let folded = resource_tokens::fold(d, plan);
+    let counters = resource_model::counters(plan, d, &folded.places)
+        .map_err(|why| refused(&name, &why, help))?;
+    Ok(Some((folded, counters)))
 }

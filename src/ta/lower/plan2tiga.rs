@@ -14,6 +14,7 @@ use super::options::{Options, value_controllable};
 use crate::diagnostic::Diagnostic;
 use crate::ir::{Domain, Plan};
 use crate::source::Origin;
+use crate::ta::lower::resource_model::Counter;
 use crate::ta::*;
 
 /// Lowers `plan` the way plan2tiga does. The domain, when given, adds its
@@ -22,6 +23,18 @@ pub fn lower(
     domain: Option<&Domain>,
     plan: &Plan,
     opts: &Options,
+) -> (Option<Network>, Vec<Diagnostic>) {
+    lower_observed(domain, plan, opts, &[])
+}
+
+/// Lowers `plan` the way plan2tiga does, with the resource observer of `counters`
+/// (`plan2tiga_resources`; the counters name tokens of `plan`'s timelines). With
+/// counters the network has one query, over every timeline (`plan2tiga_resources`).
+pub fn lower_observed(
+    domain: Option<&Domain>,
+    plan: &Plan,
+    opts: &Options,
+    counters: &[Counter],
 ) -> (Option<Network>, Vec<Diagnostic>) {
     let mut diags = Vec::new();
     let hz = horizon(plan, domain);
@@ -54,6 +67,8 @@ pub fn lower(
     if crate::diagnostic::has_errors(&diags) {
         return (None, diags);
     }
+    let observed = super::plan2tiga_resources::declare(&mut net, counters);
+    let mut finishes = Vec::new();
     for (tl, t) in plan.timelines.iter().enumerate() {
         let name = ident(&t.name);
         let clock = net.add_clock(format!("{name}_clock"), t.origin.clone());
@@ -82,6 +97,7 @@ pub fn lower(
         let mut e = Edge::new(start, 1.min(n), true, t.origin.clone());
         e.guard.clocks.push(ClockAtom::new(plan_clock, Rel::Eq, 0));
         apply_relations(&mut e, Point::Start(tl), &rel, h);
+        observed.updates(tl, None, t.tokens.first().map(|x| x.id.as_str()), &mut e);
         if n > 0 {
             aut.edges.push(e);
         }
@@ -102,10 +118,16 @@ pub fn lower(
                 e.resets.push((clock, 0));
             }
             apply_relations(&mut e, Point::End(Event::End { tl, k }), &rel, h);
+            let next = t.tokens.get(k + 1).map(|x| x.id.as_str());
+            observed.updates(tl, Some(&tok.id), next, &mut e);
             aut.edges.push(e);
         }
-        net.queries.push(Query::Reach { goal: Prop::At(net.automata.len(), finish) });
+        finishes.push(Prop::At(net.automata.len(), finish));
         net.automata.push(aut);
+    }
+    match observed.automaton(&mut net) {
+        Some(o) => net.queries.push(observed.query(o, finishes)),
+        None => net.queries.extend(finishes.into_iter().map(|goal| Query::Reach { goal })),
     }
     diags.extend(net.validate());
     (Some(net), diags)

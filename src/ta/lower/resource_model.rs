@@ -2,8 +2,9 @@
 //! resource observer*): for each resource timeline of a plan, bounded integer counters
 //! that change when its tokens start and end, and the limit each must keep.
 //!
-//! A resource token has no automaton of its own: it `EQUALS` a state variable's token
-//! (its *twin*, `plan::resource_twins`), whose start and end edges carry its changes.
+//! A resource token's changes are carried by the edges that start and end a token of
+//! the plan's timelines: its *twin*, the state variable's token it `EQUALS`, or the
+//! token of a timeline of its own (`resource_tokens`).
 //!
 //! - A renewable resource has one counter, its usage: `+amount` when a requirement
 //!   starts, `-amount` when it ends, at most the capacity.
@@ -16,6 +17,7 @@
 
 use crate::ir::{Domain, Plan, ResourceKind, UseKind};
 use crate::source::Origin;
+use crate::ta::{BinOp, Expr, VarId};
 
 /// A bounded integer of the observer.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -37,8 +39,8 @@ pub enum Limit {
     AtLeast(i64),
 }
 
-/// What one resource token does to a counter, on the edges of its twin: state-variable
-/// timeline `timeline`, the token named `token` there.
+/// What one resource token does to a counter, on the edges of the token that carries
+/// it: state-variable timeline `timeline`, the token named `token` there.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Change {
     pub timeline: usize,
@@ -60,6 +62,14 @@ impl Counter {
         (lo, hi)
     }
 
+    /// The counter's variable `var` is past its limit.
+    pub fn passed(&self, var: VarId) -> Expr {
+        match self.limit {
+            Limit::AtMost(m) => Expr::var_cmp(var, BinOp::Gt, m),
+            Limit::AtLeast(m) => Expr::var_cmp(var, BinOp::Lt, m),
+        }
+    }
+
     /// Whether some order of its changes passes the limit.
     fn can_pass(&self) -> bool {
         let (lo, hi) = self.range();
@@ -71,9 +81,14 @@ impl Counter {
 }
 
 /// The counters of `plan`'s resource timelines over `domain`, or why the observer cannot
-/// count them.
-pub fn counters(plan: &Plan, domain: &Domain) -> Result<Vec<Counter>, String> {
-    let twins = crate::plan::resource_twins(plan);
+/// count them. `places` gives, for each resource token (in `Plan::resource_tokens`
+/// order), the state-variable timeline and token whose edges start and end it
+/// (`resource_tokens::fold`).
+pub fn counters(
+    plan: &Plan,
+    domain: &Domain,
+    places: &[(usize, String)],
+) -> Result<Vec<Counter>, String> {
     let mut out = Vec::new();
     let mut g = 0;
     for tl in &plan.resources {
@@ -82,20 +97,12 @@ pub fn counters(plan: &Plan, domain: &Domain) -> Result<Vec<Counter>, String> {
         };
         let mut uses = Vec::new();
         for t in &tl.tokens {
-            let twin = twins[g];
+            let (timeline, token) = places[g].clone();
             g += 1;
-            let Some(twin) = twin else {
-                return Err(format!(
-                    "its token {} equals no token of a state variable, so no automaton starts and ends it",
-                    t.id
-                ));
-            };
             let (kind, amount) = match (UseKind::from_name(&t.value), amount(t)) {
                 (Some(k), Some(a)) => (k, a),
                 _ => return Err(format!("its token {} has no ground amount", t.id)),
             };
-            let (timeline, k) = plan.token_at(twin).expect("a state variable's token");
-            let token = plan.timelines[timeline].tokens[k].id.clone();
             uses.push((kind, amount, timeline, token));
         }
         out.extend(of_resource(&res.qualified_name(), res.kind, &res.origin, &uses));

@@ -10,7 +10,7 @@
 
 use super::lowering::Lowering;
 use crate::source::Origin;
-use crate::ta::lower::resource_model::{Counter, Limit};
+use crate::ta::lower::resource_model::Counter;
 use crate::ta::*;
 
 impl<'a> Lowering<'a> {
@@ -76,7 +76,7 @@ impl<'a> Lowering<'a> {
         let Some(clock) = self.counter_clock else { return };
         for (c, &var) in self.counters.iter().zip(&self.counter_vars) {
             let mut e = Edge::new(ok, err, false, c.origin.clone());
-            e.guard.and_data(passed(c, var));
+            e.guard.and_data(c.passed(var));
             e.guard.clocks.push(ClockAtom::new(clock, Rel::Gt, 0));
             edges.push(e);
         }
@@ -88,15 +88,7 @@ impl<'a> Lowering<'a> {
         self.counters
             .iter()
             .zip(&self.counter_vars)
-            .map(|(c, &var)| Prop::Data(Expr::Not(Box::new(passed(c, var)))))
+            .map(|(c, &var)| Prop::Data(Expr::Not(Box::new(c.passed(var)))))
             .collect()
-    }
-}
-
-/// The counter is past its limit.
-fn passed(c: &Counter, var: VarId) -> Expr {
-    match c.limit {
-        Limit::AtMost(m) => Expr::var_cmp(var, BinOp::Gt, m),
-        Limit::AtLeast(m) => Expr::var_cmp(var, BinOp::Lt, m),
     }
 }
