@@ -255,9 +255,9 @@ fn tgac_build_writes_every_format() {
 }
 
 /// The resource observer's networks (docs/resources.md): every `tests/planner/*.tplan`
-/// with a line `// zones: VERDICT`, written as UPPAAL-TIGA XML by `tgac build`, is well
-/// formed with its references resolved and declares its counters, and `tgac solve` on
-/// the XML and its query gives the same verdict.
+/// with a line `// zones: VERDICT`, written as UPPAAL-TIGA XML by `tgac build` in both
+/// encodings, is well formed with its references resolved and declares its counters,
+/// and `tgac solve` on the XML and its query gives the same verdict.
 #[test]
 fn resource_observer_xml_is_well_formed_and_solves_alike() {
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
@@ -273,32 +273,38 @@ fn resource_observer_xml_is_well_formed_and_solves_alike() {
         let header = |key: &str| text.lines().find_map(|l| l.strip_prefix(key)).map(str::trim);
         let Some(verdict) = header("// zones: ") else { continue };
         let dom = dir.join(header("// domain: ").unwrap());
-        let out = std::env::temp_dir().join(format!("tgac-observer-{}-{}", std::process::id(), n));
-        let (rc, _) = tgac(&[
-            "build".as_ref(),
-            dom.as_os_str(),
-            path.as_os_str(),
-            "-o".as_ref(),
-            out.as_os_str(),
-            "--emit".as_ref(),
-            "xml,q".as_ref(),
-            "-q".as_ref(),
-        ]);
-        assert_eq!(rc, Some(0), "{}", path.display());
-        let xml_path = std::fs::read_dir(&out)
-            .unwrap()
-            .map(|e| e.unwrap().path())
-            .find(|p| p.extension().is_some_and(|x| x == "xml"))
-            .unwrap();
-        let xml = std::fs::read_to_string(&xml_path).unwrap();
-        check_xml(&xml);
-        assert!(xml.contains("use_") || xml.contains("low_"), "{}: counters", path.display());
-        assert!(xml.contains("res_clock &gt; 0"), "{}: the observer's check", path.display());
-        let (_, said) = tgac(&["solve".as_ref(), xml_path.as_os_str()]);
-        let satisfied = said.contains("Property is satisfied");
-        assert_eq!(satisfied, verdict == "controllable", "{}: {said}", path.display());
-        std::fs::remove_dir_all(&out).ok();
-        n += 1;
+        for encoding in ["paper", "plan2tiga"] {
+            let out =
+                std::env::temp_dir().join(format!("tgac-observer-{}-{}", std::process::id(), n));
+            let (rc, _) = tgac(&[
+                "build".as_ref(),
+                dom.as_os_str(),
+                path.as_os_str(),
+                "-o".as_ref(),
+                out.as_os_str(),
+                "--emit".as_ref(),
+                "xml,q".as_ref(),
+                "--encoding".as_ref(),
+                encoding.as_ref(),
+                "-q".as_ref(),
+            ]);
+            let what = format!("{} ({encoding})", path.display());
+            assert_eq!(rc, Some(0), "{what}");
+            let xml_path = std::fs::read_dir(&out)
+                .unwrap()
+                .map(|e| e.unwrap().path())
+                .find(|p| p.extension().is_some_and(|x| x == "xml"))
+                .unwrap();
+            let xml = std::fs::read_to_string(&xml_path).unwrap();
+            check_xml(&xml);
+            assert!(xml.contains("use_") || xml.contains("low_"), "{what}: counters");
+            assert!(xml.contains("res_clock &gt; 0"), "{what}: the observer's check");
+            let (_, said) = tgac(&["solve".as_ref(), xml_path.as_os_str()]);
+            let satisfied = said.contains("Property is satisfied");
+            assert_eq!(satisfied, verdict == "controllable", "{what}: {said}");
+            std::fs::remove_dir_all(&out).ok();
+            n += 1;
+        }
     }
-    assert!(n >= 4, "{n} plans");
+    assert!(n >= 14, "{n} models");
 }

@@ -361,13 +361,24 @@ fn the_gap_bound_counts_natures_longest_durations_where_nature_is_at_its_maximum
 }
 
 /// A resource token that equals no state variable's token is run by the zones'
-/// controller, on its own token automaton: `tgac simulate` takes it for the ordered
-/// plan whose profile is safe, and `--controller stnu` says why the dispatcher does not
-/// run it (E1009).
+/// controller, on its own token automaton: both encodings decide the planner's plan of
+/// arms_during.pdl (its requirements within the welds) as the STNU path does,
+/// `tgac simulate` takes the zones' controller for the ordered plan whose profile is
+/// safe, and `--controller stnu` says why the dispatcher does not run it (E1009).
 #[test]
 fn a_resource_token_of_its_own_is_run_by_the_zones_controller() {
     let dir = Path::new(ROOT).join("tests/planner");
     let dom = dir.join("arms_during.ddl").display().to_string();
+    let problem = dir.join("arms_during.pdl").display().to_string();
+    let planned = tmp("arms_during.plan");
+    let (rc, _, err) = tgac(&["plan", &dom, &problem, "-o", planned.to_str().unwrap()]);
+    assert_eq!(rc, 0, "{err}");
+    for encoding in ["paper", "plan2tiga"] {
+        let args = ["solve", &dom, planned.to_str().unwrap(), "--algorithm", "zones"];
+        let (rc, out, err) = tgac(&[&args[..], &["--encoding", encoding]].concat());
+        assert_eq!(rc, 0, "{encoding}: {err}");
+        assert!(out.starts_with("controllable"), "{encoding}: {out}");
+    }
     let plan = dir.join("arms_during_ordered.tplan").display().to_string();
     let (rc, out, err) = tgac(&["simulate", &dom, &plan, "--runs", "3"]);
     assert_eq!(rc, 0, "{err}");
