@@ -164,10 +164,18 @@ impl<'a> Lowering<'a> {
     }
 
     /// Does the controller end value `a` of the state variable of timeline `tl`? Never
-    /// on an observed timeline.
+    /// on an observed timeline, nor when the plan makes a token of that value nature's
+    /// (`<u>`): nature then ends it within the value's duration in the domain, as the
+    /// STNU path takes it (its contingent bound), instead of holding it past its maximum.
     pub(super) fn sv_value_controllable(&self, tl: usize, a: usize) -> bool {
         let sv = self.res.timeline_sv[tl];
-        !self.plan.timelines[tl].external && value_controllable(self.domain, sv, a, self.opts)
+        let tagged = (0..self.plan.timelines[tl].tokens.len()).any(|k| {
+            self.allocated(tl, k) == Some(a)
+                && !self.res.token_controllable[self.plan.token_index(tl, k)]
+        });
+        !self.plan.timelines[tl].external
+            && !tagged
+            && value_controllable(self.domain, sv, a, self.opts)
     }
 
     pub(super) fn end_ub(&self, i: Interval) -> i64 {
