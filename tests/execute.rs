@@ -320,15 +320,21 @@ fn cannot_listen() {
 /// ordered plan's dispatcher does.
 #[test]
 fn resource_plans_run_live_without_overlapping_their_welds() {
-    let ddl = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/planner/two_arms.ddl");
     let script = "{\"now\": 1}\n{\"ended\": \"lw\", \"at\": 9}\n{\"now\": 100}\n";
-    for (plan, controller) in [("two_arms_overlap", "zones"), ("two_arms_ordered", "stnu")] {
+    // the arms_during plan's requirements are tokens of their own (E1009 for the
+    // dispatcher): the zones' controller ends them, q0 before q1
+    for (ddl, plan, controller, ended) in [
+        ("two_arms", "two_arms_overlap", "zones", "r0@9.0"),
+        ("two_arms", "two_arms_ordered", "stnu", "r0@9.0"),
+        ("arms_during", "arms_during_ordered", "zones", "q0@3.0"),
+    ] {
+        let ddl = format!("{}/tests/planner/{ddl}.ddl", env!("CARGO_MANIFEST_DIR"));
         let plan = format!("{}/tests/planner/{plan}.tplan", env!("CARGO_MANIFEST_DIR"));
-        let (status, msgs, err) = execute(&[ddl, &plan, "--clock", "external"], script);
+        let (status, msgs, err) = execute(&[&ddl, &plan, "--clock", "external"], script);
         assert_eq!(status, Some(0), "{plan}: {err}");
         assert_eq!(msgs[0]["controller"], controller, "{plan}");
         let (ends, done, _) = summary(&msgs);
         assert_eq!(done, "executed", "{plan}: {msgs:?}");
-        assert!(ends.contains(&"r0@9.0".to_string()), "{plan}: {ends:?}");
+        assert!(ends.contains(&ended.to_string()), "{plan}: {ends:?}");
     }
 }

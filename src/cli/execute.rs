@@ -346,7 +346,7 @@ fn hello(args: &Args, plan: &crate::ir::Plan, model: &PlanModel, kind: &str, fp:
                 .then(|| model.tokens[g - 1].name.clone());
             let mut v = json!({
                 "token": t.name,
-                "timeline": plan.timelines[t.timeline].name,
+                "timeline": model.timelines[t.timeline],
                 "by": if t.controllable { "controller" } else { "nature" },
                 "after": after,
             });

@@ -66,6 +66,9 @@ pub struct TokenInfo {
 #[derive(Clone, Debug)]
 pub struct PlanModel {
     pub tokens: Vec<TokenInfo>,
+    /// The timelines' names ([`TokenInfo::timeline`] indexes them): the plan's, and a
+    /// resource token's own timeline when the model is the plan as the automata take it.
+    pub timelines: Vec<String>,
     /// The first token of every timeline (they start at time 0).
     pub firsts: Vec<TokenId>,
     pub stn: Stn,
@@ -107,7 +110,8 @@ impl PlanModel {
                 });
             }
         }
-        PlanModel { tokens, firsts, stn, horizon: plan.horizon, ticks_per_unit }
+        let timelines = plan.timelines.iter().map(|t| t.name.clone()).collect();
+        PlanModel { tokens, timelines, firsts, stn, horizon: plan.horizon, ticks_per_unit }
     }
 
     /// Nature's window for `token` started at `start`, in ticks: her value's
