@@ -133,7 +133,9 @@ fn resource_profiles_are_checked() {
 /// `// zones: VERDICT` gets that verdict from `tgac solve --algorithm zones`, and with
 /// `// auto: PATH` is solved by `--algorithm auto` on that path (`zones` or `stnu`), with
 /// the same verdict and the note N0706 that says why; the controller of a controllable
-/// one runs under `tgac simulate`.
+/// one runs under `tgac simulate`; `--encoding plan2tiga`, with its own resource
+/// observer, gives the same verdict. The `arms_during*` plans' requirements equal no
+/// state variable's token: each gets a token automaton of its own.
 #[test]
 fn resource_plans_are_decided_by_the_resource_observer() {
     let dir = Path::new(ROOT).join("tests/planner");
@@ -149,6 +151,10 @@ fn resource_plans_are_decided_by_the_resource_observer() {
         assert_eq!(rc, 0, "{plan}: {err}");
         assert_eq!(out.lines().next(), Some(verdict), "{plan}: {out}");
         assert!(out.contains("use_") || out.contains("low_"), "{plan}: the counters shown: {out}");
+        let (rc, out, err) =
+            tgac(&["solve", &dom, plan, "--algorithm", "zones", "--encoding", "plan2tiga"]);
+        assert_eq!(rc, 0, "{plan}: {err}");
+        assert_eq!(out.lines().next(), Some(verdict), "{plan} under plan2tiga: {out}");
         if verdict == "controllable" {
             for nature in ["random", "adversarial", "latest"] {
                 let (rc, out, err) =
@@ -164,7 +170,7 @@ fn resource_plans_are_decided_by_the_resource_observer() {
         assert!(err.contains("N0706") && err.contains(why), "{plan}: {err}");
         n += 1;
     }
-    assert!(n >= 4, "{n} plans");
+    assert!(n >= 7, "{n} plans");
 }
 
 /// A plan with a resource timeline, as `tgac plan` writes it, reads back and writes the
@@ -192,11 +198,11 @@ fn a_plan_with_resources_round_trips_and_the_zones_agree() {
     let (rc, out, err) = zones(planned.to_str().unwrap());
     assert_eq!(rc, 0, "{err}");
     assert!(out.starts_with("controllable"), "{out}");
-    // what the automata cannot model: no resource timeline, and none derived (W0334); no
-    // observer in plan2tiga
+    // what the automata cannot model: no resource timeline, and none derived (W0334), in
+    // either encoding
     for (domain, file, encoding) in [
         ("two_arms_choice.ddl", "two_arms_choice.plan", "paper"),
-        ("two_arms.ddl", "two_arms_ordered.tplan", "plan2tiga"),
+        ("two_arms_choice.ddl", "two_arms_choice.plan", "plan2tiga"),
     ] {
         let (dom, plan) = (dir.join(domain), dir.join(file));
         let (dom, plan) = (dom.to_str().unwrap(), plan.to_str().unwrap());
@@ -449,4 +455,33 @@ fn the_gap_bound_counts_natures_longest_durations_where_nature_is_at_its_maximum
     assert_eq!(m.gap_lower_bound(sv, at, at), Some(10));
     assert_eq!(m.gap_lower_bound_at_max(sv, at, at), Some(30));
     assert_eq!(m.gap_lower_bound_at_max(sv, at, going), Some(0));
+}
+
+/// A resource token that equals no state variable's token is run by the zones'
+/// controller, on its own token automaton: both encodings decide the planner's plan of
+/// arms_during.pdl (its requirements within the welds) as the STNU path does,
+/// `tgac simulate` takes the zones' controller for the ordered plan whose profile is
+/// safe, and `--controller stnu` says why the dispatcher does not run it (E1009).
+#[test]
+fn a_resource_token_of_its_own_is_run_by_the_zones_controller() {
+    let dir = Path::new(ROOT).join("tests/planner");
+    let dom = dir.join("arms_during.ddl").display().to_string();
+    let problem = dir.join("arms_during.pdl").display().to_string();
+    let planned = tmp("arms_during.plan");
+    let (rc, _, err) = tgac(&["plan", &dom, &problem, "-o", planned.to_str().unwrap()]);
+    assert_eq!(rc, 0, "{err}");
+    for encoding in ["paper", "plan2tiga"] {
+        let args = ["solve", &dom, planned.to_str().unwrap(), "--algorithm", "zones"];
+        let (rc, out, err) = tgac(&[&args[..], &["--encoding", encoding]].concat());
+        assert_eq!(rc, 0, "{encoding}: {err}");
+        assert!(out.starts_with("controllable"), "{encoding}: {out}");
+    }
+    let plan = dir.join("arms_during_ordered.tplan").display().to_string();
+    let (rc, out, err) = tgac(&["simulate", &dom, &plan, "--runs", "3"]);
+    assert_eq!(rc, 0, "{err}");
+    assert!(out.contains("3 runs, every constraint met"), "{out}");
+    let (rc, _, err) =
+        tgac(&["simulate", &dom, &plan, "--controller", "stnu", "--error-format", "json"]);
+    assert_ne!(rc, 0, "{err}");
+    assert!(err.contains("E1009") && err.contains("q0"), "{err}");
 }
