@@ -433,7 +433,9 @@ pub const CODES: &[CodeInfo] = &[
                       starts and ends, on the edges of the state variable's token it EQUALS or \
                       of a token automaton of its own. What they cannot model: a plan over a \
                       domain whose synchronizations use a resource but with no timeline of it \
-                      (PLATINUm's plan text: nothing says which of its tokens use it), and a \
+                      (PLATINUm's plan text, where the \
+                      tokens its synchronizations imply cannot be derived, W0334: nothing says \
+                      which of its tokens use it), and a \
                       plan with resource timelines given without its domain. Such a plan is \
                       decided on its temporal network by the STNU path when it is an STNU.",
     },

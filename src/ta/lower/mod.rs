@@ -99,7 +99,7 @@ fn resources(
     if plan.resources.is_empty() {
         return Err(refused(
             &name,
-            "the plan has no timeline of it, so nothing says which of its tokens use it",
+            "the plan has no timeline of it and its tokens could not be derived from the synchronizations (W0334), so nothing says which of its tokens use it",
             help,
         ));
     }
