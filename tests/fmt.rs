@@ -191,8 +191,55 @@ fn the_cli_checks_writes_diffs_and_refuses_platinum_plans() {
     assert_eq!(tgac(&["fmt", "--check", p]).status.code(), Some(1));
     assert!(tgac(&["fmt", "--write", p]).status.success());
     let written = std::fs::read_to_string(&platinum).unwrap();
-    assert_eq!(written, "horizon = 10\n\nplan {\n    timelines {\n    }\n}\n");
+    assert_eq!(written, "horizon = 10\n\nplan {\n\ttimelines {\n\t}\n}\n");
     assert!(tgac(&["fmt", "--check", p]).status.success());
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// What tgac writes as PLATINUm text (`convert --to platinum`, `plan --to platinum`) is
+/// already in the formatter's layout, for every plan of `examples/` and a planned one.
+#[test]
+fn the_platinum_writer_writes_canonical_text() {
+    let dir = std::env::temp_dir().join(format!("tgac-fmt-writer-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let mut written = Vec::new();
+    for plan in ["rover/rover_2p2w.plan", "stnu/dc.plan", "stnu/unallocated.plan"] {
+        let out = dir.join(plan.replace('/', "_"));
+        let src = Path::new(ROOT).join("examples").join(plan);
+        let run = tgac(&[
+            "convert",
+            src.to_str().unwrap(),
+            "-o",
+            out.to_str().unwrap(),
+            "--to",
+            "platinum",
+        ]);
+        assert!(run.status.success(), "{plan}: {}", String::from_utf8_lossy(&run.stderr));
+        written.push(out);
+    }
+    let planned = dir.join("planned.plan");
+    let ex = Path::new(ROOT).join("examples/rover");
+    let (d, p) = (ex.join("rover.ddl"), ex.join("rover_1p1w.pdl"));
+    let run = tgac(&[
+        "plan",
+        d.to_str().unwrap(),
+        p.to_str().unwrap(),
+        "--to",
+        "platinum",
+        "-o",
+        planned.to_str().unwrap(),
+    ]);
+    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    written.push(planned);
+    for f in &written {
+        let check = tgac(&["fmt", "--check", f.to_str().unwrap()]);
+        assert!(
+            check.status.success(),
+            "{}: {}",
+            f.display(),
+            String::from_utf8_lossy(&check.stderr)
+        );
+    }
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
@@ -279,11 +326,11 @@ fn platinum_comments_keep_their_places() {
     let cases = [
         (
             "# head\nhorizon=5 # h\nplan{timelines{pm{token 1 uncontrollable {a [1,+INF] [1,2]}\n\n\n# own\ntoken 2 # t\n{ b(3.0,x) [5,5] [0,infty] } }}\nrelations { pm 1 MEETS pm 2 /* r */ } }\n# tail\n",
-            "# head\nhorizon = 5 # h\n\nplan {\n    timelines {\n        pm {\n            token 1 uncontrollable { a [1, +INF] [1, 2] }\n\n            # own\n            token 2 # t\n                { b(3.0, x) [5, 5] [0, infty] }\n        }\n    }\n    relations {\n        pm 1 MEETS pm 2 /* r */\n    }\n}\n# tail\n",
+            "# head\nhorizon = 5 # h\n\nplan {\n\ttimelines {\n\t\tpm {\n\t\t\ttoken 1 uncontrollable { a [1, +INF] [1, 2] }\n\n\t\t\t# own\n\t\t\ttoken 2 # t\n\t\t\t\t{ b(3.0, x) [5, 5] [0, infty] }\n\t\t}\n\t}\n\trelations {\n\t\tpm 1 MEETS pm 2 /* r */\n\t}\n}\n# tail\n",
         ),
         (
             "horizon = 9\nplan {\n  timelines {\n    pm {\n      token 1 { a [1, 9] /* mid */ [1, 9] }\n      # before the brace\n    }\n  }\n}\n",
-            "horizon = 9\n\nplan {\n    timelines {\n        pm {\n            token 1 { a [1, 9] /* mid */ [1, 9] }\n            # before the brace\n        }\n    }\n}\n",
+            "horizon = 9\n\nplan {\n\ttimelines {\n\t\tpm {\n\t\t\ttoken 1 { a [1, 9] /* mid */ [1, 9] }\n\t\t\t# before the brace\n\t\t}\n\t}\n}\n",
         ),
     ];
     for (src, want) in cases {

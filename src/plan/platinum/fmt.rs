@@ -1,6 +1,8 @@
 //! The lossless formatter of PLATINUm plan text (`tgac fmt` on a plan that starts
-//! with `horizon`): it prints the [`PlanTree`] in one layout, four spaces of
-//! indentation, with every comment where the tree holds it.
+//! with `horizon`): it prints the [`PlanTree`] in one layout, a tab per level of
+//! indentation as PLATINUm's exporter writes it (and tgac's, `plan::write_platinum`, so
+//! that what tgac writes is already canonical), with every comment where the tree
+//! holds it (the tabs shown as four spaces below).
 //!
 //! ```text
 //! horizon = 100
@@ -104,7 +106,7 @@ impl Printer<'_> {
 
     fn pad(&mut self, level: usize) {
         for _ in 0..level {
-            self.out.push_str("    ");
+            self.out.push('\t');
         }
         self.line_open = true;
     }
