@@ -192,6 +192,8 @@ fn token(
 fn check_value(hir: &DomainHir, r: TimelineRef, d: &ast::Decision, diags: &mut Vec<Diagnostic>) {
     let ty = hir.type_of(r);
     match ty.find_value(&d.name.text) {
+        // `Value()` leaves the parameters open (PLATINUm's plans give none)
+        Some(_) if d.args.is_empty() => {}
         Some(v) => {
             let params = ty.values[v].arg_types();
             params::check_args(hir, d, &params, &mut Scope::default(), diags);
