@@ -20,6 +20,13 @@ fn decide(net: &Network, evidence: bool) -> Decision {
     solver::decide(net, &net.queries[0], &mut Options::default(), evidence).expect("solves")
 }
 
+/// The evidence as `tgac solve MODEL.xml -w0` (or `--strategy FILE`) makes it: the
+/// text form only.
+fn decide_text(net: &Network) -> Decision {
+    let text = solver::Forms { text: true, ..Default::default() };
+    solver::decide_forms(net, &net.queries[0], &mut Options::default(), Some(text)).expect("solves")
+}
+
 fn rover(n: usize, w: usize) -> Network {
     let (net, diags) = tgac::ta::lower::lower(
         Some(&builders::rover::rover_domain()),
@@ -76,15 +83,41 @@ fn stnu_tga(c: &mut Criterion) {
 }
 
 /// The shape of the CSTNU Tool's `4AlternativeWFpaths.cstn.tga.xml` (issue 22): one
-/// template around an urgent hub, 20 clocks, a large counter-play. The game of the
-/// first not-DC random STNU of 20 points (6 contingent) of a seeded sequence whose
-/// solve explores 1,000 to 20,000 states (`games/hub.rs`), decided without and with
-/// its counter-play. `TGAC_HUB_SEED` picks another sequence.
+/// template around an urgent hub, a clock per point, a large counter-play
+/// (`games/hub.rs`). The first not-DC game of [`HUB_SIZES`] points (`nN-not-dc`), and
+/// of 20 points (20 clocks, [`hub_20`]), each decided without and with its
+/// counter-play in every form (`-evidence`), and with its text form only as
+/// `tgac solve MODEL.xml -w0` renders it (`-text`).
 fn hub_game(c: &mut Criterion) {
+    let mut g = c.benchmark_group("hub");
+    g.sample_size(10);
+    for nodes in HUB_SIZES {
+        let net = first_not_dc_hub(nodes);
+        g.bench_function(format!("n{nodes}-not-dc"), |b| b.iter(|| decide(&net, false)));
+        g.bench_function(format!("n{nodes}-not-dc-evidence"), |b| b.iter(|| decide(&net, true)));
+        g.bench_function(format!("n{nodes}-not-dc-text"), |b| b.iter(|| decide_text(&net)));
+    }
+    // The 20-point game is searched for only when its cells are run (criterion calls
+    // a cell's closure only when the filter matches it).
+    let game = std::cell::OnceCell::new();
+    g.bench_function("n20-not-dc", |b| {
+        let game = game.get_or_init(hub_20);
+        b.iter(|| decide(game, false))
+    });
+    g.bench_function("n20-not-dc-evidence", |b| {
+        let game = game.get_or_init(hub_20);
+        b.iter(|| decide(game, true))
+    });
+    g.finish();
+}
+
+/// The first not-DC hub game of 20 points (6 contingent) of the sequence seeded with
+/// `TGAC_HUB_SEED` (20) whose solve explores 1,000 to 20,000 states.
+fn hub_20() -> Network {
     use rand::SeedableRng;
     let seed = std::env::var("TGAC_HUB_SEED").ok().and_then(|s| s.parse().ok()).unwrap_or(20);
     let mut rng = rand::rngs::StdRng::seed_from_u64(seed);
-    let game = loop {
+    loop {
         let net = random_stnu::random_stnu(&mut rng, 20, 6);
         if matches!(tgac::stnu::check(&net), tgac::stnu::Check::NotControllable(_)) {
             let game = hub::to_hub_game(&net);
@@ -95,16 +128,11 @@ fn hub_game(c: &mut Criterion) {
             if let Decision::Decided { stats, .. } = d {
                 eprintln!("hub: a not-DC game of {} states, {} zones", stats.states, stats.zones);
                 if stats.states >= 1000 {
-                    break game;
+                    return game;
                 }
             }
         }
-    };
-    let mut g = c.benchmark_group("hub");
-    g.sample_size(10);
-    g.bench_function("n20-not-dc", |b| b.iter(|| decide(&game, false)));
-    g.bench_function("n20-not-dc-evidence", |b| b.iter(|| decide(&game, true)));
-    g.finish();
+    }
 }
 
 criterion_group!(benches, bench, stnu_tga, hub_game);
@@ -183,9 +211,46 @@ fn goac(c: &mut Criterion) {
 /// The paper's uncontrollable activities of the GOAC domain.
 const PAPER_UNCONTROLLABLE: &str = "GoingTo,MovingTo,Camera.TakingPicture,Communicating";
 
+/// The first not-DC hub game (`games/hub.rs`) of `nodes` points (a third of them
+/// contingent) of the random sequence seeded with `nodes`, as `stnu-tga` picks its
+/// networks, that is not lost at once (its solve explores 20 states or more).
+fn first_not_dc_hub(nodes: usize) -> Network {
+    use rand::SeedableRng;
+    let mut rng = rand::rngs::StdRng::seed_from_u64(nodes as u64);
+    loop {
+        let net = random_stnu::random_stnu(&mut rng, nodes, (nodes / 3).max(1));
+        if matches!(tgac::stnu::check(&net), tgac::stnu::Check::NotControllable(_)) {
+            let game = hub::to_hub_game(&net);
+            if let Decision::Decided { stats, .. } = decide(&game, false)
+                && stats.states >= 20
+            {
+                return game;
+            }
+        }
+    }
+}
+
+/// The hub sizes of `hub/nN-...` and of `TGAC_HUB_DIR`.
+const HUB_SIZES: [usize; 4] = [6, 8, 10, 12];
+
+/// `TGAC_HUB_DIR=DIR cargo bench --bench solve`: writes the hub games of
+/// [`HUB_SIZES`] as UPPAAL XML (`DIR/hub-nN.xml`), for timing the whole `tgac solve`
+/// command on them (docs/solver.md, "The cost of evidence").
+fn write_hubs(dir: &std::path::Path) {
+    for nodes in HUB_SIZES {
+        let path = dir.join(format!("hub-n{nodes}.xml"));
+        std::fs::write(&path, tgac::export::xml::write(&first_not_dc_hub(nodes))).expect("writes");
+        println!("{}", path.display());
+    }
+}
+
 fn main() {
     if std::env::var_os("TGAC_SOLVE_GRID").is_some() {
         grid();
+        return;
+    }
+    if let Some(dir) = std::env::var_os("TGAC_HUB_DIR") {
+        write_hubs(std::path::Path::new(&dir));
         return;
     }
     let mut c = Criterion::default().configure_from_args();

@@ -106,6 +106,52 @@ fn the_hub_translation_agrees_on_random_stnus() {
     assert!(dc >= 10 && not >= 10, "{dc} DC, {not} not");
 }
 
+/// The evidence rendered in some forms only (`solver::decide_forms`, what `tgac solve`
+/// asks for): each form asked for is the one `decide` renders with all of them, the
+/// others are empty, and the strategy is the same; on hub games of both verdicts.
+#[test]
+fn evidence_in_some_forms_is_the_same_evidence() {
+    use solver::Forms;
+    let mut rng = rand::rngs::StdRng::seed_from_u64(5);
+    let mut verdicts = Vec::new();
+    for i in 0..12 {
+        let net = random_stnu(&mut rng, 5 + i % 3, 2);
+        let game = hub::to_hub_game(&net);
+        let decide = |forms| {
+            let mut opts = Options::default();
+            match solver::decide_forms(&game, &game.queries[0], &mut opts, forms) {
+                Ok(Decision::Decided { verdict, evidence, .. }) => (verdict, evidence),
+                other => panic!("case {i}: {other:?}"),
+            }
+        };
+        let (verdict, all) = decide(Some(Forms::ALL));
+        let all = all.expect("evidence asked for");
+        if !verdicts.contains(&verdict) {
+            verdicts.push(verdict);
+        }
+        assert!(decide(None).1.is_none(), "case {i}: no forms, no evidence");
+        for (text, json, explained) in [
+            (true, false, false),
+            (false, true, false),
+            (false, false, true),
+            (false, false, false),
+        ] {
+            let (v, some) = decide(Some(Forms { text, json, explained }));
+            let some = some.expect("evidence asked for");
+            assert_eq!(v, verdict);
+            assert_eq!(some.rules, all.rules, "case {i}");
+            assert_eq!(some.strategy.states.len(), all.strategy.states.len(), "case {i}");
+            assert_eq!(some.text, if text { all.text.clone() } else { String::new() });
+            assert_eq!(some.json, if json { all.json.clone() } else { serde_json::Value::Null });
+            assert_eq!(
+                some.explained,
+                if explained { all.explained.clone() } else { String::new() }
+            );
+        }
+    }
+    assert_eq!(verdicts.len(), 2, "both verdicts: {verdicts:?}");
+}
+
 /// The translation's shape: a clock per point, nature's bound as her invariant, the
 /// safety query.
 #[test]

@@ -23,7 +23,8 @@ use crate::diagnostic::{CodeInfo, Diagnostic};
 use crate::ta::{Network, Query};
 pub use game::{Limit, Options, Stats, Verdict};
 
-/// A strategy rendered in every form tgac writes.
+/// A strategy rendered in the forms its caller shows or writes ([`Forms`]); a form
+/// not asked for is empty (`text` and `explained` `""`, `json` `null`).
 #[derive(Clone, Debug)]
 pub struct Rendered {
     /// `controller` (winning strategy) or `nature` (counter-play).
@@ -38,6 +39,24 @@ pub struct Rendered {
     pub strategy: strategy::Strategy,
 }
 
+/// Which forms of the evidence [`decide_forms`] renders. Each is a pass over the
+/// whole strategy, and a large counter-play's JSON tree can outweigh the solve: a
+/// caller asks only for what it shows or writes.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Forms {
+    /// UPPAAL-TIGA's text form (`-w0`, a strategy file not named `.json`).
+    pub text: bool,
+    /// JSON (`--strategy FILE.json`).
+    pub json: bool,
+    /// Explained on the origins (`--explain`, `-t0`, the Gantt chart's counter-play).
+    pub explained: bool,
+}
+
+impl Forms {
+    /// Every form.
+    pub const ALL: Forms = Forms { text: true, json: true, explained: true };
+}
+
 /// What a solve ends with.
 #[derive(Clone, Debug)]
 pub enum Decision {
@@ -45,14 +64,33 @@ pub enum Decision {
     Unknown { limit: Limit, stats: Stats },
 }
 
+impl Decision {
+    /// The statistics of the solve, decided or not.
+    pub fn stats_mut(&mut self) -> &mut Stats {
+        match self {
+            Decision::Decided { stats, .. } | Decision::Unknown { stats, .. } => stats,
+        }
+    }
+}
+
 /// Solves `query` on `net`. With `evidence`, also extracts the controller's
 /// strategy (checked on the closed loop first: a failure is E0606) or nature's
-/// counter-play.
+/// counter-play, rendered in every form.
 pub fn decide(
     net: &Network,
     query: &Query,
     opts: &mut Options,
     evidence: bool,
+) -> Result<Decision, Diagnostic> {
+    decide_forms(net, query, opts, evidence.then_some(Forms::ALL))
+}
+
+/// [`decide`] with the evidence rendered in `forms` only (`None`: no evidence).
+pub fn decide_forms(
+    net: &Network,
+    query: &Query,
+    opts: &mut Options,
+    forms: Option<Forms>,
 ) -> Result<Decision, Diagnostic> {
     let start = std::time::Instant::now();
     let solved = match game::solve(net, query, opts)? {
@@ -60,7 +98,7 @@ pub fn decide(
         game::Outcome::Decided(s) => s,
     };
     let mut stats = solved.stats.clone();
-    let evidence = if evidence {
+    let evidence = if let Some(forms) = forms {
         let strat = match solved.verdict {
             Verdict::Controllable => {
                 let s = strategy::controller_strategy(&solved.game);
@@ -77,16 +115,7 @@ pub fn decide(
             }
             Verdict::NotControllable => strategy::nature_strategy(&solved.game),
         };
-        let sys = &solved.game.sys;
-        let texts = print::zone_texts(sys, &strat);
-        Some(Rendered {
-            player: strat.player,
-            rules: strat.rule_count(),
-            text: print::tiga_text_with(sys, &strat, &texts),
-            json: print::json_with(sys, &strat, &texts),
-            explained: print::explained_with(sys, &strat, &texts),
-            strategy: strat,
-        })
+        Some(render(&solved.game.sys, strat, forms))
     } else {
         None
     };
@@ -94,6 +123,24 @@ pub fn decide(
     // rendering.
     stats.seconds = start.elapsed().as_secs_f64();
     Ok(Decision::Decided { verdict: solved.verdict, stats, evidence })
+}
+
+/// `strat` in `forms` (the zones' texts computed once for all of them).
+pub fn render(sys: &semantics::System, strat: strategy::Strategy, forms: Forms) -> Rendered {
+    let texts = if forms == Forms::default() { Vec::new() } else { print::zone_texts(sys, &strat) };
+    let text = if forms.text { print::tiga_text_with(sys, &strat, &texts) } else { String::new() };
+    let json =
+        if forms.json { print::json_with(sys, &strat, &texts) } else { serde_json::Value::Null };
+    let explained =
+        if forms.explained { print::explained_with(sys, &strat, &texts) } else { String::new() };
+    Rendered {
+        player: strat.player,
+        rules: strat.rule_count(),
+        text,
+        json,
+        explained,
+        strategy: strat,
+    }
 }
 
 /// The coded message of a solve stopped by `limit`, with the partial statistics.

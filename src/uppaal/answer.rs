@@ -48,10 +48,20 @@ pub fn answer_in(
     opts: &mut solver::Options,
     evidence: bool,
 ) -> Result<Answer, Diagnostic> {
+    answer_in_forms(model, n, opts, evidence.then_some(solver::Forms::ALL))
+}
+
+/// [`answer_in`] with the evidence rendered in `forms` only (`None`: no evidence).
+pub fn answer_in_forms(
+    model: &super::elab::Elaborated,
+    n: usize,
+    opts: &mut solver::Options,
+    forms: Option<solver::Forms>,
+) -> Result<Answer, Diagnostic> {
     let q = &model.queries[n - 1];
     match q.under {
         Some(s) if q.refused.is_none() => answer_under(&model.net, q, &model.queries[s], opts),
-        _ => answer(&model.net, q, opts, evidence),
+        _ => answer_forms(&model.net, q, opts, forms),
     }
 }
 
@@ -100,18 +110,31 @@ pub fn answer_under(
 }
 
 /// Decides query `q` of `net`: a `control_t*` query on the time-optimal solver.
+/// With `evidence`, the strategy or counter-play in every form.
 pub fn answer(
     net: &Network,
     q: &LoadedQuery,
     opts: &mut solver::Options,
     evidence: bool,
 ) -> Result<Answer, Diagnostic> {
+    answer_forms(net, q, opts, evidence.then_some(solver::Forms::ALL))
+}
+
+/// [`answer`] with the evidence of a plain (not `control_t*`) query rendered in
+/// `forms` only (`None`: no evidence).
+pub fn answer_forms(
+    net: &Network,
+    q: &LoadedQuery,
+    opts: &mut solver::Options,
+    forms: Option<solver::Forms>,
+) -> Result<Answer, Diagnostic> {
     if let Some(d) = &q.refused {
         return Err(d.clone());
     }
+    let evidence = forms.is_some();
     let game = game_network(net, q);
     let Some(tq) = q.time else {
-        let decision = solver::decide(&game, &q.query, opts, evidence)?;
+        let decision = solver::decide_forms(&game, &q.query, opts, forms)?;
         return Ok(Answer { decision, time: None });
     };
     let (bound, ev, stats, solves) = match optimal::time_optimal(&game, &q.query, None, opts)? {

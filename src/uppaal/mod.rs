@@ -21,7 +21,10 @@ pub mod xta;
 
 use crate::diagnostic::{CodeInfo, Diagnostic};
 use crate::source::FileId;
-pub use answer::{Answer, TimeAnswer, answer, answer_in, answer_under, game_network};
+pub use answer::{
+    Answer, TimeAnswer, answer, answer_forms, answer_in, answer_in_forms, answer_under,
+    game_network,
+};
 pub use elab::{Elaborated, LoadedQuery, TimeQuery};
 
 /// Reads an UPPAAL XML model (`name` names the network) with the queries of its

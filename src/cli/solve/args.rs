@@ -68,6 +68,30 @@ pub struct Args {
 }
 
 impl Args {
+    /// The forms of the evidence that this command shows or writes, `None` when it
+    /// needs none: networks and plans (the strategy file's form, `--explain`, the Gantt
+    /// chart's counter-play).
+    pub fn forms(&self) -> Option<crate::solver::Forms> {
+        let file = self.strategy.is_some();
+        let forms = crate::solver::Forms {
+            text: file && !self.strategy_json(),
+            json: file && self.strategy_json(),
+            explained: self.explain || self.gantt.gantt.is_some(),
+        };
+        (forms != crate::solver::Forms::default()).then_some(forms)
+    }
+
+    /// [`Args::forms`] for UPPAAL models: the text form for `-w0` and the strategy
+    /// file (always verifytga's text), explained for `--explain` and `-t0`.
+    pub fn uppaal_forms(&self) -> Option<crate::solver::Forms> {
+        let forms = crate::solver::Forms {
+            text: self.strategy.is_some() || self.write_strategy.is_some(),
+            json: false,
+            explained: self.explain || self.trace.is_some(),
+        };
+        (forms != crate::solver::Forms::default()).then_some(forms)
+    }
+
     /// Whether the strategy file is written as JSON.
     pub fn strategy_json(&self) -> bool {
         match self.strategy_format {

@@ -37,6 +37,7 @@ pub fn run(args: Args, session: &mut Session) -> Option<ExitCode> {
 }
 
 fn solve_inputs(args: Args, session: &mut Session) -> Option<ExitCode> {
+    let started = std::time::Instant::now();
     if uppaal::is_uppaal(&args.files) {
         return run_uppaal(args, session);
     }
@@ -71,7 +72,7 @@ fn solve_inputs(args: Args, session: &mut Session) -> Option<ExitCode> {
         )]);
     }
     let mut counter = None;
-    let code = solve_loaded(&args, &loaded, session, &mut counter);
+    let code = solve_loaded(&args, &loaded, session, &mut counter, started);
     if loaded.plans.len() == 1 {
         gantt(&args, &loaded, counter, session);
     }
@@ -79,12 +80,14 @@ fn solve_inputs(args: Args, session: &mut Session) -> Option<ExitCode> {
 }
 
 /// Solves what was loaded; on a plan that is not controllable, nature's counter-play
-/// goes into `counter`.
+/// goes into `counter`. The `seconds` reported on zones are since `started` (reading
+/// and lowering the inputs, the solve, the evidence).
 fn solve_loaded(
     args: &Args,
     loaded: &super::load::Loaded,
     session: &mut Session,
     counter: &mut Option<picture::CounterPlay>,
+    started: std::time::Instant,
 ) -> Option<ExitCode> {
     let time = args.objective == ObjectiveArg::Time;
     // The time objective is solved on zones.
@@ -106,7 +109,8 @@ fn solve_loaded(
             return None;
         }
     };
-    let evidence = args.strategy.is_some() || args.explain || args.gantt.gantt.is_some();
+    let forms = args.forms();
+    let evidence = forms.is_some();
     let stamp = fingerprint(loaded);
     let shown = progress_shown(session);
     if time {
@@ -146,9 +150,9 @@ fn solve_loaded(
         };
     }
     let decision = with_progress(&args.limits, args.algorithm, shown, |opts| {
-        solver::decide(&net, &query, opts, evidence)
+        solver::decide_forms(&net, &query, opts, forms)
     });
-    let decision = match decision {
+    let mut decision = match decision {
         Ok(d) => d,
         Err(d) => {
             let internal = d.code == "E0606";
@@ -159,6 +163,7 @@ fn solve_loaded(
             });
         }
     };
+    decision.stats_mut().seconds = started.elapsed().as_secs_f64();
     let code = report(args, &decision, None, stamp.as_ref(), session);
     if let (Decision::Decided { verdict: Verdict::NotControllable, evidence: Some(ev), .. }, [p]) =
         (&decision, loaded.plans.as_slice())

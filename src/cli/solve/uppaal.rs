@@ -62,6 +62,9 @@ pub fn run(args: Args, session: &mut Session, opts: &mut solver::Options) -> Opt
         session.report([d]);
         return None;
     }
+    // Each answer's `seconds` is the time since the previous answer (the first: since
+    // the model was read), so that they add up to everything the command did.
+    let mut since = std::time::Instant::now();
     let model = load(&args, session)?;
     let picked: Vec<usize> = if args.all_queries {
         (1..=model.queries.len()).collect()
@@ -78,10 +81,7 @@ pub fn run(args: Args, session: &mut Session, opts: &mut solver::Options) -> Opt
     } else {
         vec![args.query]
     };
-    let evidence = args.strategy.is_some()
-        || args.explain
-        || args.write_strategy.is_some()
-        || args.trace.is_some();
+    let forms = args.uppaal_forms();
     let mut strategies = String::new();
     let mut unknown = false;
     for n in picked {
@@ -105,7 +105,7 @@ pub fn run(args: Args, session: &mut Session, opts: &mut solver::Options) -> Opt
             session.report([d.clone()]);
             continue;
         }
-        let answer = match uppaal::answer_in(&model, n, opts, evidence) {
+        let mut answer = match uppaal::answer_in_forms(&model, n, opts, forms) {
             Ok(a) => a,
             Err(d) => {
                 let internal = d.code == "E0606" || d.code == "E0632";
@@ -117,6 +117,9 @@ pub fn run(args: Args, session: &mut Session, opts: &mut solver::Options) -> Opt
                 return None;
             }
         };
+        let now = std::time::Instant::now();
+        answer.decision.stats_mut().seconds = (now - since).as_secs_f64();
+        since = now;
         match &answer.decision {
             Decision::Unknown { limit, stats } => {
                 unknown = true;
