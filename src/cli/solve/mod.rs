@@ -122,7 +122,8 @@ fn solve_loaded(
             solver::optimal::time_optimal(&net, &query, target.as_ref(), opts)
         });
         return match outcome {
-            Ok(solver::optimal::TimeOutcome::Plain(d)) => {
+            Ok(solver::optimal::TimeOutcome::Plain(mut d)) => {
+                d.stats_mut().seconds = started.elapsed().as_secs_f64();
                 report(args, &d, None, stamp.as_ref(), session)
             }
             Ok(solver::optimal::TimeOutcome::Optimal {
@@ -134,7 +135,7 @@ fn solve_loaded(
             }) => {
                 let d = Decision::Decided {
                     verdict: Verdict::Controllable,
-                    stats,
+                    stats: Stats { seconds: started.elapsed().as_secs_f64(), ..stats },
                     evidence: evidence.then_some(ev),
                 };
                 report(args, &d, Some((bound, solves)), stamp.as_ref(), session)
