@@ -214,31 +214,61 @@ fn bench(c: &mut Criterion) {
     graphml(c);
 }
 
-/// Reading the CSTNU Tool's GraphML (networks of its generator's default shape,
-/// `tgac bench --graphml`), the text to the network; and `stnu::decide` on the
-/// generator's pairs (DC and not) of both shapes at 2,500 nodes.
+/// Reading the CSTNU Tool's GraphML (networks of its generator, `tgac bench
+/// --graphml`), the text to the network, at 250 nodes and on the generator's four
+/// 2,500-node instances (DC and not, default shape and lanes); `stnu::decide` on the
+/// four; and the whole command, `tgac solve NET.stnu` (the release binary as a child
+/// process: start, reading the file, the verdict, the exit), on the four.
 fn graphml(c: &mut Criterion) {
     use tgac::bench::cstnu::{Shape, generate_shaped};
+    let small = tgac::bench::cstnu::generate(250, 25, 0).expect("generated");
+    let mut big = Vec::new();
+    for shape in [Shape::Random, Shape::Lanes] {
+        let pair = generate_shaped(shape, 2500, 250, 0).expect("generated");
+        big.extend([pair.dc, pair.not_dc]);
+    }
     let mut g = c.benchmark_group("stnu graphml read");
     g.sample_size(20);
-    for n in [250, 2500] {
-        let inst = tgac::bench::cstnu::generate(n, n / 10, 0).expect("generated");
-        eprintln!("graphml {n}: {} edges, {} KiB", inst.edges, inst.text.len() / 1024);
-        g.bench_with_input(BenchmarkId::from_parameter(n), &inst.text, |b, text| {
+    for inst in std::iter::once(&small).chain(&big) {
+        eprintln!("{}: {} edges, {} KiB", inst.name, inst.edges, inst.text.len() / 1024);
+        g.bench_with_input(BenchmarkId::from_parameter(&inst.name), &inst.text, |b, text| {
             b.iter(|| stnu::graphml::read(tgac::source::FileId(0), black_box(text)).expect("read"))
         });
     }
     g.finish();
     let mut g = c.benchmark_group("stnu decide generated");
     g.sample_size(10);
-    for shape in [Shape::Random, Shape::Lanes] {
-        let pair = generate_shaped(shape, 2500, 250, 0).expect("generated");
-        for inst in [&pair.dc, &pair.not_dc] {
-            let net = stnu::graphml::read(tgac::source::FileId(0), &inst.text).expect("read");
-            g.bench_function(inst.name.clone(), |b| b.iter(|| stnu::decide(black_box(&net))));
-        }
+    for inst in &big {
+        let net = stnu::graphml::read(tgac::source::FileId(0), &inst.text).expect("read");
+        g.bench_function(inst.name.clone(), |b| b.iter(|| stnu::decide(black_box(&net))));
     }
     g.finish();
+    solve_command(c, &big);
+}
+
+/// `tgac solve NET.stnu`, the whole command, on networks written to a scratch
+/// directory (the lane DC network is left out: its verdict takes seconds).
+fn solve_command(c: &mut Criterion, nets: &[tgac::bench::cstnu::Instance]) {
+    let dir = std::env::temp_dir().join(format!("tgac-bench-stnu-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("scratch directory");
+    let mut g = c.benchmark_group("stnu solve command");
+    g.sample_size(20);
+    for inst in nets.iter().filter(|i| i.name != "stnu_lanes_2500n_250c_0") {
+        let path = dir.join(format!("{}.stnu", inst.name));
+        std::fs::write(&path, &inst.text).expect("network written");
+        g.bench_function(inst.name.clone(), |b| {
+            b.iter(|| {
+                let out = std::process::Command::new(env!("CARGO_BIN_EXE_tgac"))
+                    .arg("solve")
+                    .arg(&path)
+                    .output()
+                    .expect("tgac runs");
+                assert!(matches!(out.status.code(), Some(0 | 1)), "{out:?}");
+            })
+        });
+    }
+    g.finish();
+    let _ = std::fs::remove_dir_all(&dir);
 }
 
 criterion_group!(benches, bench);

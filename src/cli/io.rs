@@ -53,6 +53,11 @@ pub fn read_source(session: &mut Session, path: &Path) -> Option<FileId> {
             return None;
         }
     };
+    // The common case, a UTF-8 file: its bytes become the text, validated, not copied.
+    let bytes = match String::from_utf8(bytes) {
+        Ok(text) => return Some(session.sources.add(path.display().to_string(), text)),
+        Err(e) => e.into_bytes(),
+    };
     let mut decoded = crate::source::decode(&bytes);
     let text = std::mem::take(&mut decoded.text);
     let id = session.sources.add(path.display().to_string(), text);

@@ -6,14 +6,12 @@
 //! `(A, l, u, C)` is two contingent edges, A→C with `u` and C→A with `−l`. A node
 //! named `Z` is the origin (point 0); without one, `Z` is added, unconstrained.
 
+use super::intern::{FastMap, Names};
 use super::network::{Link, Network, Requirement, named};
+use super::xml::{self, Scanner, Token};
 use crate::diagnostic::Diagnostic;
 use crate::source::{FileId, Span};
-use quick_xml::Reader;
-use quick_xml::events::attributes::Attributes;
-use quick_xml::events::{BytesStart, Event};
 use std::borrow::Cow;
-use std::collections::HashMap;
 
 /// Does `text` look like GraphML?
 pub fn is_graphml(text: &str) -> bool {
@@ -45,11 +43,12 @@ fn field_of(name: &str) -> Field {
     }
 }
 
-/// An edge as written: every string borrowed from the text unless it held entities.
+/// An edge as written: its ends interned ([`Names`]), every string borrowed from the
+/// text unless it held entity references.
 struct RawEdge<'a> {
     id: Cow<'a, str>,
-    from: Cow<'a, str>,
-    to: Cow<'a, str>,
+    from: u32,
+    to: u32,
     ty: Option<Cow<'a, str>>,
     value: Option<Cow<'a, str>>,
     labeled: Option<Cow<'a, str>>,
@@ -57,114 +56,141 @@ struct RawEdge<'a> {
 }
 
 /// What the reader has seen so far.
-#[derive(Default)]
 struct Scan<'a> {
     /// Key ids and the field each names.
-    keys: Vec<(Cow<'a, str>, Field)>,
+    keys: FastMap<Cow<'a, str>, Field>,
     name: Option<Cow<'a, str>>,
-    nodes: Vec<Cow<'a, str>>,
+    /// Every node id met, as a node or as an edge's end (`Z` first).
+    names: Names<'a>,
+    /// The names declared by `<node>` elements, in order.
+    nodes: Vec<u32>,
     edges: Vec<RawEdge<'a>>,
     /// The field of the `<data>` being read, inside an edge.
     data: Option<Field>,
     in_edge: bool,
 }
 
-/// Reads an STNU; errors are E0702 at the offending element. One pass of quick-xml's
-/// borrowed events over `text`: attribute values and data text are slices of `text`
-/// (copied only when they hold entities), edges are resolved once every node is known.
+impl<'a> Scan<'a> {
+    /// Room for the nodes and edges a text of `bytes` bytes may hold (the CSTNU Tool
+    /// writes about 120 bytes an edge, 70 a node), so that the vectors grow rarely.
+    fn with_room(bytes: usize) -> Scan<'a> {
+        let mut names = Names::with_capacity(bytes / 512 + 8);
+        names.intern(Cow::Borrowed("Z"));
+        Scan {
+            keys: FastMap::default(),
+            name: None,
+            names,
+            nodes: Vec::with_capacity(bytes / 512 + 8),
+            edges: Vec::with_capacity(bytes / 128 + 8),
+            data: None,
+            in_edge: false,
+        }
+    }
+}
+
+/// Reads an STNU; errors are E0702 at the offending element. One streaming pass over
+/// `text` ([`xml::Scanner`]): attribute values and data text are slices of `text`
+/// (copied only when they hold entity references), node ids are interned as they
+/// come, edges are resolved to points once every node is known (GraphML allows edges
+/// before nodes).
 pub fn read(file: FileId, text: &str) -> Result<Network, Diagnostic> {
-    let mut reader = Reader::from_str(text);
-    let mut scan = Scan::default();
+    let mut scanner = Scanner::new(text);
+    let mut scan = Scan::with_room(text.len());
     loop {
-        let pos = reader.buffer_position() as u32;
-        let ev = reader.read_event().map_err(|e| {
-            let end = reader.buffer_position() as u32;
-            bad(file, pos, end, format!("not well-formed XML: {e}"))
-        })?;
-        let end = reader.buffer_position() as u32;
-        let at = Span { file, start: pos.min(end), end };
-        match ev {
-            Event::Start(e) => scan.element(&e, tag(text, at, false), at, true)?,
-            Event::Empty(e) => scan.element(&e, tag(text, at, true), at, false)?,
-            Event::Text(t) => {
-                if let (Some(f), true) = (scan.data, scan.in_edge) {
-                    let raw = &text[at.start as usize..at.end as usize];
-                    let piece = if raw.contains('\r') {
-                        match t.xml_content(quick_xml::XmlVersion::Implicit1_0) {
-                            Cow::Owned(s) => Cow::Owned(s.trim().to_string()),
-                            Cow::Borrowed(b) => Cow::Borrowed(b.trim()),
-                        }
-                    } else {
-                        Cow::Borrowed(raw.trim())
-                    };
-                    scan.data_text(f, piece);
-                }
+        let (token, start, end) = match scanner.next_token() {
+            Ok(Some(t)) => t,
+            Ok(None) => break,
+            Err(e) => {
+                let what = if e.in_attribute { "bad attribute" } else { "not well-formed XML" };
+                let msg = format!("{what}: {}", e.message);
+                return Err(bad(file, e.start as u32, e.end as u32, msg));
             }
-            Event::End(e) => match e.name().as_ref() {
-                "data" => scan.data = None,
-                "edge" => scan.in_edge = false,
-                _ => {}
-            },
-            Event::Eof => break,
+        };
+        let at = Span { file, start: start as u32, end: end as u32 };
+        match token {
+            Token::Start { name, .. } => scan.element(name, scanner.attributes(), at, true)?,
+            Token::Empty { name, .. } => scan.element(name, scanner.attributes(), at, false)?,
+            Token::Text(raw) | Token::CData(raw) if scan.in_edge && scan.data.is_some() => {
+                let piece = match token {
+                    Token::CData(_) => Cow::Borrowed(raw),
+                    _ => xml::text_value(raw).map_err(|m| {
+                        bad(file, at.start, at.end, format!("bad character data: {m}"))
+                    })?,
+                };
+                scan.data_text(piece);
+            }
+            Token::End { name: "data" } => scan.data = None,
+            Token::End { name: "edge" } => scan.in_edge = false,
             _ => {}
         }
     }
     build(file, scan)
 }
 
-/// The text of a start or empty tag between `<` and `>` (without the `/` of an empty
-/// one): what quick-xml's attribute iterator reads, borrowed from the file.
-fn tag(text: &str, at: Span, empty: bool) -> &str {
-    let s = &text[at.start as usize..at.end as usize];
-    let s = s.trim_end().strip_suffix('>').unwrap_or(s);
-    let s = if empty { s.strip_suffix('/').unwrap_or(s) } else { s };
-    s.trim_start().strip_prefix('<').unwrap_or(s)
+/// The attributes of an element the reader looks at.
+#[derive(Default)]
+struct Picked<'a> {
+    id: Option<Cow<'a, str>>,
+    source: Option<Cow<'a, str>>,
+    target: Option<Cow<'a, str>>,
+    attr_name: Option<Cow<'a, str>>,
+    key: Option<Cow<'a, str>>,
+}
+
+/// `id`, `source`, `target`, `attr.name` and `key` of a tag's attributes.
+fn pick<'a>(attrs: &[(&'a str, &'a str)], at: Span) -> Result<Picked<'a>, Diagnostic> {
+    let mut p = Picked::default();
+    for &(key, raw) in attrs {
+        let slot = match key {
+            "id" => &mut p.id,
+            "source" => &mut p.source,
+            "target" => &mut p.target,
+            "attr.name" => &mut p.attr_name,
+            "key" => &mut p.key,
+            _ => continue,
+        };
+        if slot.is_some() {
+            let msg = format!("bad attribute: `{key}` is given twice");
+            return Err(bad(at.file, at.start, at.end, msg));
+        }
+        let v = xml::attribute_value(raw)
+            .map_err(|err| bad(at.file, at.start, at.end, format!("bad attribute value: {err}")))?;
+        *slot = Some(v);
+    }
+    Ok(p)
 }
 
 impl<'a> Scan<'a> {
     fn element(
         &mut self,
-        e: &BytesStart,
-        tag: &'a str,
+        name: &str,
+        attrs: &[(&'a str, &'a str)],
         at: Span,
         open: bool,
     ) -> Result<(), Diagnostic> {
-        let name = e.name();
-        let (mut id, mut source, mut target, mut attr_name, mut key) =
-            (None, None, None, None, None);
-        for a in Attributes::new(tag, name.as_ref().len()) {
-            let a =
-                a.map_err(|err| bad(at.file, at.start, at.end, format!("bad attribute: {err}")))?;
-            let slot = match a.key.as_ref() {
-                "id" => &mut id,
-                "source" => &mut source,
-                "target" => &mut target,
-                "attr.name" => &mut attr_name,
-                "key" => &mut key,
-                _ => &mut None,
-            };
-            let v = a.normalized_value(quick_xml::XmlVersion::Implicit1_0).map_err(|err| {
-                bad(at.file, at.start, at.end, format!("bad attribute value: {err}"))
-            })?;
-            *slot = Some(v);
-        }
+        // Every element's attributes are read, so that a malformed one is told.
+        let p = pick(attrs, at)?;
         let or_empty = |v: Option<Cow<'a, str>>| v.unwrap_or(Cow::Borrowed(""));
-        match name.as_ref() {
+        match name {
             "key" => {
-                let id = or_empty(id);
-                let field = field_of(attr_name.as_deref().unwrap_or(&id));
-                self.keys.retain(|(k, _)| *k != id);
-                self.keys.push((id, field));
+                let id = or_empty(p.id);
+                let field = field_of(p.attr_name.as_deref().unwrap_or(&id));
+                self.keys.insert(id, field);
             }
             "graph" if self.name.is_none() => {
-                self.name = Some(or_empty(id)).filter(|n| !n.is_empty())
+                self.name = Some(or_empty(p.id)).filter(|n| !n.is_empty())
             }
-            "node" => self.nodes.push(or_empty(id)),
+            "node" => {
+                let n = self.names.intern(or_empty(p.id));
+                self.nodes.push(n);
+            }
             "edge" => {
+                let from = self.names.intern(or_empty(p.source));
+                let to = self.names.intern(or_empty(p.target));
                 self.edges.push(RawEdge {
-                    id: or_empty(id),
-                    from: or_empty(source),
-                    to: or_empty(target),
+                    id: or_empty(p.id),
+                    from,
+                    to,
                     ty: None,
                     value: None,
                     labeled: None,
@@ -173,8 +199,8 @@ impl<'a> Scan<'a> {
                 self.in_edge = open;
             }
             "data" => {
-                let k = or_empty(key);
-                let declared = self.keys.iter().find(|(id, _)| *id == k).map(|(_, f)| *f);
+                let k = or_empty(p.key);
+                let declared = self.keys.get(k.as_ref()).copied();
                 self.data = Some(declared.unwrap_or_else(|| field_of(&k)));
             }
             _ => {}
@@ -183,13 +209,17 @@ impl<'a> Scan<'a> {
     }
 
     /// A piece of a `<data>`'s text in an edge (comments split the text in pieces).
-    fn data_text(&mut self, field: Field, piece: Cow<'a, str>) {
-        let Some(edge) = self.edges.last_mut() else { return };
+    fn data_text(&mut self, piece: Cow<'a, str>) {
+        let (Some(field), Some(edge)) = (self.data, self.edges.last_mut()) else { return };
         let slot = match field {
             Field::Type => &mut edge.ty,
             Field::Value => &mut edge.value,
             Field::LabeledValue => &mut edge.labeled,
             Field::Other => return,
+        };
+        let piece = match piece {
+            Cow::Borrowed(s) => Cow::Borrowed(s.trim()),
+            Cow::Owned(s) => Cow::Owned(s.trim().to_string()),
         };
         match slot {
             None => *slot = Some(piece),
@@ -231,22 +261,26 @@ fn case_value(s: &str) -> Option<Case<'_>> {
 
 fn build(file: FileId, scan: Scan) -> Result<Network, Diagnostic> {
     let mut net = Network::new(scan.name.map(Cow::into_owned).unwrap_or_default());
-    let mut index: HashMap<&str, usize> = HashMap::with_capacity(scan.nodes.len() + 1);
-    index.insert("Z", 0);
+    // The point of each interned name: `Z` is point 0, the nodes follow in order.
+    let mut point: Vec<Option<usize>> = vec![None; scan.names.names.len()];
+    point[0] = Some(Network::ZERO);
     net.points.reserve(scan.nodes.len());
-    for n in &scan.nodes {
-        if !index.contains_key(n.as_ref()) {
-            index.insert(n, net.add_point(n.as_ref()));
+    for &n in &scan.nodes {
+        if point[n as usize].is_none() {
+            point[n as usize] = Some(net.add_point(scan.names.names[n as usize].as_ref()));
         }
     }
     net.requirements.reserve(scan.edges.len());
-    let mut contingent: HashMap<(usize, usize), Half> = HashMap::new();
+    let mut halves = Vec::new();
     for e in &scan.edges {
         let err = |msg: String| bad(file, e.at.start, e.at.end, msg);
-        let point = |n: &str| {
-            index.get(n).copied().ok_or_else(|| err(format!("edge `{}` names no node `{n}`", e.id)))
+        let point = |n: u32| {
+            point[n as usize].ok_or_else(|| {
+                let name = &scan.names.names[n as usize];
+                err(format!("edge `{}` names no node `{name}`", e.id))
+            })
         };
-        let (from, to) = (point(&e.from)?, point(&e.to)?);
+        let (from, to) = (point(e.from)?, point(e.to)?);
         let case = match e.labeled.as_deref() {
             None | Some("") => None,
             Some(s) => Some(case_value(s).ok_or_else(|| {
@@ -270,16 +304,18 @@ fn build(file: FileId, scan: Scan) -> Result<Network, Diagnostic> {
         if is(ty, &["requirement", "normal", "derived", "internal"]) {
             // An edge with a case value alone is a wait a check derived: implied.
             if let Some(weight) = value {
-                let origin = named(format!("edge {}", e.id));
-                net.requirements.push(Requirement { from, to, weight, origin });
+                let mut what = String::with_capacity(5 + e.id.len());
+                what.push_str("edge ");
+                what.push_str(&e.id);
+                net.requirements.push(Requirement { from, to, weight, origin: named(what) });
             }
         } else if is(ty, &["contingent"]) {
-            contingent.insert((from, to), Half { value, case, at: e.at, id: &e.id });
+            halves.push(((from, to), Half { value, case, at: e.at, id: &e.id }));
         } else {
             return Err(err(format!("edge `{}` has Type `{}`", e.id, ty.to_ascii_lowercase())));
         }
     }
-    links(file, &contingent, &mut net)?;
+    links(file, &halves, &mut net)?;
     net.validate().map_err(|m| Diagnostic::error("E0703", m))?;
     Ok(net)
 }
@@ -297,19 +333,26 @@ fn forward(h: &Half) -> bool {
     }
 }
 
-/// The contingent links: each `A→C` edge with its companion `C→A`; the upper bound is
-/// the Value of `A→C` or minus the `UC(C)` value of `C→A`, the lower bound minus the
-/// Value of `C→A` or the `LC(C)` value of `A→C` (equal when both are given).
+/// The contingent links: each `A→C` edge with its companion `C→A` (of two contingent
+/// edges between the same points in the same direction, the later counts), in the
+/// order of the file; the upper bound is the Value of `A→C` or minus the `UC(C)`
+/// value of `C→A`, the lower bound minus the Value of `C→A` or the `LC(C)` value of
+/// `A→C` (equal when both are given).
 fn links(
     file: FileId,
-    contingent: &HashMap<(usize, usize), Half>,
+    halves: &[((usize, usize), Half)],
     net: &mut Network,
 ) -> Result<(), Diagnostic> {
-    let mut pairs: Vec<_> = contingent.iter().filter(|(_, h)| forward(h)).collect();
-    pairs.sort_by_key(|(k, _)| **k);
-    for (&(a, c), fwd) in pairs {
+    let mut last: FastMap<(usize, usize), usize> = FastMap::default();
+    for (i, (ends, _)) in halves.iter().enumerate() {
+        last.insert(*ends, i);
+    }
+    for (i, &((a, c), ref fwd)) in halves.iter().enumerate() {
+        if last[&(a, c)] != i || !forward(fwd) {
+            continue;
+        }
         let err = |at: Span, msg: String| bad(file, at.start, at.end, msg);
-        let Some(back) = contingent.get(&(c, a)) else {
+        let Some(back) = last.get(&(c, a)).map(|&j| &halves[j].1) else {
             let id = fwd.id;
             return Err(err(
                 fwd.at,
@@ -325,7 +368,7 @@ fn links(
             origin: named(format!("contingent link {}/{}", fwd.id, back.id)),
         });
     }
-    if contingent.len() != 2 * net.links.len() {
+    if last.len() != 2 * net.links.len() {
         return Err(Diagnostic::error(
             "E0702",
             "a contingent edge has a negative value in both directions or no companion",
@@ -534,19 +577,19 @@ mod tests {
             (
                 "<edge id=\"e\" source=\"A\" target=\"C\" bad></edge>",
                 "E0702",
-                "bad attribute: position 37: attribute key must be directly followed by `=` or space",
+                "bad attribute: attribute `bad` has no `=` and value",
                 "<edge id=\"e\" source=\"A\" target=\"C\" bad>",
             ),
             (
                 "<edge id=\"e&bogus;\" source=\"A\" target=\"C\"/>",
                 "E0702",
-                "bad attribute value: ",
+                "bad attribute value: `&bogus;` is no known entity",
                 "<edge id=\"e&bogus;\" source=\"A\" target=\"C\"/>",
             ),
             (
                 "<edge id=\"e\" source=\"A\" target=\"C\"></node>",
                 "E0702",
-                "not well-formed XML: ",
+                "not well-formed XML: `</node>` closes `<edge>`",
                 "</node>",
             ),
         ];

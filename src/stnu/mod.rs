@@ -12,18 +12,21 @@
 //!   cycle when not;
 //! - [`Dispatcher`]: the controller, a real-time execution strategy (events in,
 //!   points to execute out);
-//! - [`graphml`]: the CSTNU Tool's GraphML format, read and written;
+//! - [`graphml`]: the CSTNU Tool's GraphML format, read (one streaming pass of a small
+//!   XML scanner, `xml`, with node ids interned, `intern`) and written;
 //! - [`tga`]: the STNU as a timed game (Cimatti et al. 2016), for the zone solver and
 //!   UPPAAL-TIGA.
 
 mod dc;
 mod dispatch;
 pub mod graphml;
+mod intern;
 mod network;
 mod recognise;
 mod report;
 pub mod tga;
 mod verdict;
+mod xml;
 
 pub use dc::{Check, CycleEdge, Dispatchable, NotDc, Wait, check};
 pub use dispatch::{Dispatcher, Event, Violation};
