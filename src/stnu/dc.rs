@@ -19,10 +19,9 @@
 //! node follows the source by `−d` unless `C` has happened.
 
 use super::network::{Link, Network, Point};
-use std::cmp::Reverse;
-use std::collections::{BinaryHeap, HashMap};
+use std::collections::HashMap;
 
-type EdgeId = usize;
+use super::search::{Dijkstra, EdgeId, NONE};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Kind {
@@ -127,16 +126,12 @@ struct Search {
     runs: Vec<Option<EdgeId>>,
     /// The upper-case edge whose search this is, if any.
     upper: Option<(EdgeId, usize)>,
-    dist: Vec<i64>,
-    pred: Vec<EdgeId>,
-    touched: Vec<Point>,
-    heap: BinaryHeap<Reverse<(i64, Point)>>,
+    /// Distances to the source, and the edge towards it (`via`, marked by
+    /// [`SETTLED`] once settled).
+    state: Dijkstra,
     /// A negative node whose own search is running; its in-edges are expanded after.
     resume: Option<Point>,
 }
-
-const INF: i64 = i64::MAX / 4;
-const NONE: EdgeId = usize::MAX;
 
 impl Graph {
     fn new(net: &Network) -> Graph {
@@ -192,10 +187,7 @@ impl Graph {
             source,
             runs: Vec::new(),
             upper: None,
-            dist: vec![INF; self.n],
-            pred: vec![NONE; self.n],
-            touched: Vec::new(),
-            heap: BinaryHeap::new(),
+            state: Dijkstra::new(self.n),
             resume: None,
         });
         s.source = source;
@@ -230,7 +222,7 @@ impl Graph {
                 self.recycle(s);
                 continue;
             };
-            let d = top.dist[u];
+            let d = top.state.dist[u];
             self.record(top, u, d);
             if d >= 0 {
                 continue;
@@ -253,8 +245,8 @@ impl Graph {
     /// The next node of the current search, starting the next run when one ends.
     fn next_node(&self, s: &mut Search) -> Option<Point> {
         loop {
-            while let Some(Reverse((d, u))) = s.heap.pop() {
-                if d == s.dist[u] && !s.settled(u) {
+            while let Some((d, u)) = s.state.pop() {
+                if d == s.state.dist[u] && !s.settled(u) {
                     s.pred_settle(u);
                     return Some(u);
                 }
@@ -266,13 +258,13 @@ impl Graph {
                 Some(e) => {
                     let Kind::Upper(k) = self.edges[e].kind else { unreachable!("upper") };
                     s.upper = Some((e, k));
-                    s.relax(self.edges[e].from, self.edges[e].weight, e);
+                    s.state.relax(self.edges[e].from, self.edges[e].weight, e);
                 }
                 None => {
                     for &e in &self.in_edges[s.source] {
                         let edge = &self.edges[e];
                         if edge.weight < 0 && !matches!(edge.kind, Kind::Upper(_)) {
-                            s.relax(edge.from, edge.weight, e);
+                            s.state.relax(edge.from, edge.weight, e);
                         }
                     }
                 }
@@ -322,7 +314,7 @@ impl Graph {
 
     /// Relaxes the non-negative, unsuppressed in-edges of `u`.
     fn expand(&self, s: &mut Search, u: Point) {
-        let d = s.dist[u];
+        let d = s.state.dist[u];
         for &e in &self.in_edges[u] {
             let edge = &self.edges[e];
             if edge.weight < 0 {
@@ -333,7 +325,7 @@ impl Graph {
             {
                 continue;
             }
-            s.relax(edge.from, d + edge.weight, e);
+            s.state.relax(edge.from, d + edge.weight, e);
         }
     }
 
@@ -409,40 +401,24 @@ impl Graph {
 
 impl Search {
     fn reset(&mut self) {
-        for &u in &self.touched {
-            self.dist[u] = INF;
-            self.pred[u] = NONE;
-        }
-        self.touched.clear();
-        self.heap.clear();
+        self.state.reset();
         self.resume = None;
-    }
-
-    fn relax(&mut self, u: Point, d: i64, via: EdgeId) {
-        if d < self.dist[u] {
-            if self.dist[u] == INF {
-                self.touched.push(u);
-            }
-            self.dist[u] = d;
-            self.pred[u] = via;
-            self.heap.push(Reverse((d, u)));
-        }
     }
 
     /// Settled nodes are marked by a set high bit in `pred`.
     fn settled(&self, u: Point) -> bool {
-        self.pred[u] != NONE && self.pred[u] & SETTLED != 0
+        self.state.via[u] != NONE && self.state.via[u] & SETTLED != 0
     }
 
     fn pred_settle(&mut self, u: Point) {
-        self.pred[u] |= SETTLED;
+        self.state.via[u] |= SETTLED;
     }
 
     /// Edge ids from `u` to the source (following predecessors).
     fn path(&self, mut u: Point, edges: &[Edge]) -> Vec<EdgeId> {
         let mut p = Vec::new();
-        while self.pred[u] != NONE && p.len() <= self.dist.len() {
-            let e = self.pred[u] & !SETTLED;
+        while self.state.via[u] != NONE && p.len() <= self.state.dist.len() {
+            let e = self.state.via[u] & !SETTLED;
             p.push(e);
             u = edges[e].to;
             if u == self.source {

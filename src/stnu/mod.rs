@@ -24,6 +24,7 @@ mod intern;
 mod network;
 mod recognise;
 mod report;
+mod search;
 pub mod tga;
 mod verdict;
 mod xml;

@@ -24,12 +24,9 @@
 
 use super::dc::{CycleEdge, NotDc};
 use super::network::{Link, Network, Point};
-use std::cmp::Reverse;
-use std::collections::{BinaryHeap, HashMap, VecDeque};
+use std::collections::{HashMap, VecDeque};
 
-type EdgeId = usize;
-const NONE: EdgeId = usize::MAX;
-const INF: i64 = i64::MAX / 4;
+use super::search::{Dijkstra, EdgeId, NONE};
 
 #[derive(Clone, Copy, Debug)]
 enum Kind {
@@ -100,53 +97,24 @@ struct Frame {
     link: usize,
     /// The index of `link` among its activation point's links.
     nth: usize,
-    dist: Vec<i64>,
-    next: Vec<EdgeId>,
-    touched: Vec<Point>,
-    heap: BinaryHeap<Reverse<(i64, Point)>>,
+    /// Distances (reduced) to the activation point and the next edge towards it.
+    state: Dijkstra,
     stopped_at: Point,
 }
 
 impl Frame {
     fn new(n: usize) -> Frame {
-        Frame {
-            link: 0,
-            nth: 0,
-            dist: vec![INF; n],
-            next: vec![NONE; n],
-            touched: Vec::new(),
-            heap: BinaryHeap::new(),
-            stopped_at: 0,
-        }
-    }
-
-    fn reset(&mut self) {
-        for &u in &self.touched {
-            self.dist[u] = INF;
-            self.next[u] = NONE;
-        }
-        self.touched.clear();
-        self.heap.clear();
-    }
-
-    fn relax(&mut self, u: Point, d: i64, via: EdgeId) {
-        if d < self.dist[u] {
-            if self.dist[u] == INF {
-                self.touched.push(u);
-            }
-            self.dist[u] = d;
-            self.next[u] = via;
-            self.heap.push(Reverse((d, u)));
-        }
+        Frame { link: 0, nth: 0, state: Dijkstra::new(n), stopped_at: 0 }
     }
 
     /// The search's path from `u` to its source `a` (edge ids in order).
     fn path(&self, u: Point, a: Point, edges: &[Edge]) -> Vec<EdgeId> {
-        let mut path = vec![self.next[u]];
-        let mut x = edges[self.next[u]].to;
-        while x != a && path.len() <= self.dist.len() {
-            path.push(self.next[x]);
-            x = edges[self.next[x]].to;
+        let next = &self.state.via;
+        let mut path = vec![next[u]];
+        let mut x = edges[next[u]].to;
+        while x != a && path.len() <= next.len() {
+            path.push(next[x]);
+            x = edges[next[x]].to;
         }
         path
     }
@@ -361,11 +329,11 @@ impl Graph {
         let bypassed = self.search_lower(net, k)?;
         let Link { activation: a, contingent: c, upper, .. } = net.links[k];
         let ha = self.h[a];
-        f.reset();
-        f.relax(c, -upper + self.h[c] - ha, self.upper[k]);
+        f.state.reset();
+        f.state.relax(c, -upper + self.h[c] - ha, self.upper[k]);
         let mut stops = Vec::new();
-        while let Some(Reverse((d, u))) = f.heap.pop() {
-            if d > f.dist[u] {
+        while let Some((d, u)) = f.state.pop() {
+            if d > f.state.dist[u] {
                 continue;
             }
             let true_d = d - self.h[u] + ha;
@@ -390,7 +358,7 @@ impl Graph {
                     continue; // suppression: not the link's own lower-case edge
                 }
                 let reduced = edge.weight + self.h[edge.from] - self.h[u];
-                f.relax(edge.from, d + reduced, e);
+                f.state.relax(edge.from, d + reduced, e);
             }
         }
         let mut changed = bypassed;
@@ -458,21 +426,23 @@ impl Graph {
         let Link { activation: a, contingent: c, lower, .. } = net.links[k];
         let min_h = self.h.iter().copied().min().unwrap_or(0);
         let hc = self.h[c];
-        self.scratch.reset();
-        self.scratch.relax(c, 0, NONE);
+        self.scratch.state.reset();
+        self.scratch.state.relax(c, 0, NONE);
         let mut found = Vec::new();
-        while let Some(Reverse((d, u))) = self.scratch.heap.pop() {
-            if d > self.scratch.dist[u] {
+        while let Some((d, u)) = self.scratch.state.pop() {
+            if d > self.scratch.state.dist[u] {
                 continue;
             }
             if d - hc + min_h >= 0 {
                 break; // no point left can be at a negative distance
             }
             let delta = d - hc + self.h[u];
-            let p = self.scratch.next[u];
+            let p = self.scratch.state.via[u];
             if delta < 0
                 && (p == NONE
-                    || self.scratch.dist[self.edges[p].from] - hc + self.h[self.edges[p].from] >= 0)
+                    || self.scratch.state.dist[self.edges[p].from] - hc
+                        + self.h[self.edges[p].from]
+                        >= 0)
             {
                 found.push((u, delta));
             }
@@ -483,7 +453,7 @@ impl Graph {
                     continue;
                 }
                 let reduced = edge.weight + self.h[u] - self.h[edge.to];
-                self.scratch.relax(edge.to, d + reduced, e);
+                self.scratch.state.relax(edge.to, d + reduced, e);
             }
         }
         let mut changed = false;
@@ -494,9 +464,9 @@ impl Graph {
             }
             let mut path = Vec::new();
             let mut x = v;
-            while self.scratch.next[x] != NONE && path.len() <= self.n {
-                path.push(self.scratch.next[x]);
-                x = self.edges[self.scratch.next[x]].from;
+            while self.scratch.state.via[x] != NONE && path.len() <= self.n {
+                path.push(self.scratch.state.via[x]);
+                x = self.edges[self.scratch.state.via[x]].from;
             }
             path.reverse();
             if v == a {
@@ -552,7 +522,7 @@ impl Graph {
 /// A frame for the search of `link` (its activation point's first).
 fn frame(pool: &mut Vec<Frame>, n: usize, link: usize) -> Frame {
     let mut f = pool.pop().unwrap_or_else(|| Frame::new(n));
-    f.reset();
+    f.state.reset();
     f.link = link;
     f.nth = 0;
     f
