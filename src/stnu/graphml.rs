@@ -592,6 +592,18 @@ mod tests {
                 "not well-formed XML: `</node>` closes `<edge>`",
                 "</node>",
             ),
+            (
+                "<edge id=\"e\" source=\"A\" target=\"C\"><data key=\"Value\">1&bogus;</data></edge>",
+                "E0702",
+                "bad character data: `&bogus;` is no known entity",
+                "1&bogus;",
+            ),
+            (
+                "<graph id=\"h\" id=\"i\"/>",
+                "E0702",
+                "bad attribute: `id` is given twice",
+                "<graph id=\"h\" id=\"i\"/>",
+            ),
         ];
         let labeled = [
             (
@@ -630,14 +642,16 @@ mod tests {
     }
 
     /// What is read: keys by `attr.name` or id, Type case-insensitive and by default
-    /// `requirement`, text split by comments joined, nodes named twice once, `Z` first.
+    /// `requirement`, text split by comments joined, CDATA as text, entity references
+    /// replaced, nodes named twice once, `Z` first.
     #[test]
     fn networks_read_as_written() {
         let text = doc(
             "<node id=\"A\"/><edge id=\"r\" source=\"A\" target=\"C\"><data key=\"Value\"> 1<!-- c -->2 </data></edge>\
              <edge id=\"n\" source=\"C\" target=\"Z\"><data key=\"t\">Normal</data><data key=\"Value\">-3</data></edge>\
              <edge id=\"k\" source=\"Z\" target=\"A\"><data key=\"t\">contingent</data><data key=\"Value\">4</data></edge>\
-             <edge id=\"j\" source=\"A\" target=\"Z\"><data key=\"t\">CONTINGENT</data><data key=\"Value\">-2</data></edge>",
+             <edge id=\"j\" source=\"A\" target=\"Z\"><data key=\"t\">CONTINGENT</data><data key=\"Value\">-2</data></edge>\
+             <edge id=\"q&amp;\" source=\"Z\" target=\"C\"><data key=\"Value\"><![CDATA[7]]></data></edge>",
         );
         let net = read(FileId(0), &text).unwrap();
         assert_eq!(net.name, "g");
@@ -647,7 +661,7 @@ mod tests {
             .iter()
             .map(|r| (r.from, r.to, r.weight, r.origin.what.as_str()))
             .collect();
-        assert_eq!(reqs, [(1, 2, 12, "edge r"), (2, 0, -3, "edge n")]);
+        assert_eq!(reqs, [(1, 2, 12, "edge r"), (2, 0, -3, "edge n"), (0, 2, 7, "edge q&")]);
         let links: Vec<_> = net
             .links
             .iter()
