@@ -1,4 +1,5 @@
-//! The CSTNU Tool's GraphML form of an STNU, read (with quick-xml) and written.
+//! The CSTNU Tool's GraphML form of an STNU, read (one streaming pass of the scanner
+//! of `stnu/xml.rs`) and written.
 //!
 //! Graph key `NetworkType` = `STNU`; node keys `x`, `y` (positions, kept out of the
 //! network); edge keys `Type` (`requirement` | `contingent`) and `Value` (an
