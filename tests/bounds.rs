@@ -114,3 +114,48 @@ fn four_europa_samples_do_not_fit_the_two_task_horizon() {
     assert!(notes.contains("the last one ends at 62 at the earliest"), "{notes}");
     assert!(notes.contains("none of them can end after 50"), "{notes}");
 }
+
+/// A timeline's load (E0911): the hand-written tool change (tests/planner/tool_change.*)
+/// on 80 s is refuted with the arm's tokens in their order, the `Mounting` forced between
+/// `Mounted(T1)` and `Mounted(T2)` bringing the changer `At(C)` and the human's swap; on
+/// 120 s it plans.
+#[test]
+fn a_tool_change_overloads_the_arm_on_a_short_horizon() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/planner");
+    let problem = dir.join("tool_change.pdl");
+    // domain, the first error's code (None: it plans), what its notes say
+    let table = [
+        (
+            "tool_change.ddl",
+            Some("E0911"),
+            "the last one ends at 82 at the earliest, past the horizon 80",
+        ),
+        ("tool_change_fit.ddl", None, ""),
+    ];
+    for (domain, code, note) in table {
+        let e = first_error(&dir.join(domain), &problem, &[]);
+        match code {
+            Some(code) => {
+                let e = e.expect(domain);
+                assert_eq!(e.code, code, "{domain}: {e:?}");
+                assert!(e.message.contains("Arm.arm"), "{domain}: {}", e.message);
+                let notes = e.notes.join("\n");
+                assert!(notes.contains(note), "{domain}: {notes}");
+                assert!(notes.contains("At(C)"), "{domain}: {notes}");
+            }
+            None => assert!(e.as_ref().is_none_or(|e| e.code == "E0612"), "{domain}: {e:?}"),
+        }
+    }
+}
+
+/// fbt itia v4 (no controllable plan: the arm's motions, the tool change and the
+/// human's tasks need 380 s and more of its 300) ends with E0911 before the search.
+#[test]
+fn itia_v4_overloads_the_arm() {
+    let Some(corpus) = corpus() else { return };
+    let dir = corpus.join("platinum/families/fbt/domains/itia");
+    let e = first_error(&dir.join("itia_v4.ddl"), &dir.join("itia_v4.pdl"), &[]).unwrap();
+    assert_eq!(e.code, "E0911", "{e:?}");
+    assert!(e.message.contains("RobotArm.motion"), "{}", e.message);
+    assert!(e.notes.join("\n").contains("At(P4, red)"), "{:?}", e.notes);
+}

@@ -108,13 +108,14 @@ fn a_folder_without_problems_is_e1131() {
 /// The families' problems that PLATINUm plans and tgac refused (issue 21, item 7;
 /// docs/families.md, *Why the others do not plan*): traffic's two lights, whose fixed
 /// cycles cannot both end at the horizon, plan with their timelines ending before it
-/// (was E0903); fbt `backup` has consistent plans but none dynamically controllable
-/// (E0905, was E0903 "no plan exists"). (family, folder, outcome, verdict, code)
+/// (was E0903); fbt `backup` has consistent plans but none dynamically controllable:
+/// the arm's load at nature's longest, 24 s on 20, refutes it before the search (E0911;
+/// was E0905 after the search, E0903 before). (family, folder, outcome, verdict, code)
 #[test]
 fn the_families_that_platinum_plans_are_planned_or_told_apart() {
     let cases = [
         ("traffic", "traffic", "planned", "controllable", None),
-        ("fbt", "fbt/domains/backup", "no_plan", "", Some("E0905")),
+        ("fbt", "fbt/domains/backup", "no_plan", "", Some("E0911")),
     ];
     for (name, folder, outcome, verdict, code) in cases {
         let Some(dir) = family(name) else { return };

@@ -108,6 +108,20 @@ pub const CODES: &[CodeInfo] = &[
                       plan exists\").",
     },
     CodeInfo {
+        code: "E0911",
+        title: "a timeline cannot hold a goal's tokens in time (a lower bound from the domain)",
+        explanation: "Before searching, the planner puts on each planned timeline the tokens a \
+                      goal's synchronizations force and the facts, at nature's longest \
+                      durations. Two tokens of one timeline with different values cannot \
+                      overlap: where the bounds allow only one order, the second starts at \
+                      least the cheapest path of transitions after the first, and a value every \
+                      such path takes (the `Mounting` between `Mounted(T1)` and `Mounted(T3)`) \
+                      adds its token and its synchronization's between them. When the tokens \
+                      cannot be sequenced before the horizon (or their windows), no plan \
+                      exists: the message names the timeline, its tokens in their order, the \
+                      bound and the horizon (docs/planner.md, \"Proofs that no plan exists\").",
+    },
+    CodeInfo {
         code: "W0901",
         title: "a parameter constraint is ignored by the planner",
         explanation: "The planner's parameter store keeps equalities, disequalities and orderings \

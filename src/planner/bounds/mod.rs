@@ -17,6 +17,7 @@
 //! allows (the horizon, its `AT` bounds, and the observed windows its targets must lie
 //! within).
 
+mod load;
 mod tree;
 
 use crate::diagnostic::Diagnostic;
@@ -24,7 +25,7 @@ use crate::ir::{Interval, SvId, ValueId};
 use crate::planner::model::Model;
 use crate::planner::search::Node;
 use std::collections::HashMap;
-use tree::{Req, Tree, TreeTok, end, start};
+use tree::{Req, Tree, TreeTok, end, req_of, start};
 
 /// One goal of a chain: its anchor's bounds.
 #[derive(Clone, Debug)]
@@ -121,7 +122,14 @@ impl Bounds {
         let mut chains: Vec<Chain> =
             by_sv.into_iter().map(|(sv, goals)| ctx.chain(sv, goals)).collect();
         chains.sort_by_key(|c| c.sv);
-        let refuted = chains.iter().find_map(|c| c.refute(m));
+        let goals: Vec<usize> = (0..m.elements.len())
+            .filter(|&i| m.elements[i].goal && root.toks.iter().any(|t| t.element == Some(i)))
+            .collect();
+        let refuted = chains.iter().find_map(|c| c.refute(m)).or_else(|| {
+            let mut mandatory = |sv, a, b| ctx.mandatory(sv, a, b);
+            let mut lc = load::Ctx { m, mandatory: &mut mandatory };
+            goals.iter().find_map(|&i| load::refute(&mut lc, i, &observed))
+        });
         (Bounds { chains }, refuted)
     }
 
@@ -170,10 +178,6 @@ impl Bounds {
             true
         })
     }
-}
-
-fn req_of(e: &crate::planner::model::Element) -> Req {
-    Req { sv: e.sv, value: e.value, args: e.args.clone() }
 }
 
 impl Ctx<'_> {

@@ -48,8 +48,10 @@ const INF: i64 = i64::MAX / 4;
 /// and `2 + 2k` (end); `dist[a][b]` bounds `b − a` from above.
 pub struct Tree {
     pub toks: Vec<TreeTok>,
-    edges: Vec<(usize, usize, i64)>,
-    dist: Vec<Vec<i64>>,
+    pub(super) edges: Vec<(usize, usize, i64)>,
+    pub(super) dist: Vec<Vec<i64>>,
+    /// The most tokens the tree expands to.
+    cap: usize,
     /// Observed values the tree's tokens must lie within: (sv, value, latest end).
     pub windows: Vec<(SvId, ValueId, i64)>,
 }
@@ -74,7 +76,20 @@ impl Tree {
         observed: &dyn Fn(SvId, ValueId) -> Option<(i64, i64)>,
         depth: usize,
     ) -> Tree {
-        let mut t = Tree { toks: Vec::new(), edges: Vec::new(), dist: Vec::new(), windows: vec![] };
+        Tree::with_cap(m, root, at, observed, depth, MAX_TOKENS)
+    }
+
+    /// As [`Tree::new`], expanding to at most `cap` tokens.
+    pub(super) fn with_cap(
+        m: &Model,
+        root: TreeTok,
+        at: [Interval; 3],
+        observed: &dyn Fn(SvId, ValueId) -> Option<(i64, i64)>,
+        depth: usize,
+        cap: usize,
+    ) -> Tree {
+        let mut t =
+            Tree { toks: Vec::new(), edges: Vec::new(), dist: Vec::new(), windows: vec![], cap };
         let k = t.push(m, root, observed);
         t.constrain(0, start(k), at[0]);
         t.constrain(0, end(k), at[1]);
@@ -84,14 +99,14 @@ impl Tree {
         t
     }
 
-    fn constrain(&mut self, a: usize, b: usize, i: Interval) {
+    pub(super) fn constrain(&mut self, a: usize, b: usize, i: Interval) {
         if let Some(u) = i.ub {
             self.edges.push((a, b, u));
         }
         self.edges.push((b, a, -i.lb));
     }
 
-    fn push(
+    pub(super) fn push(
         &mut self,
         m: &Model,
         tok: TreeTok,
@@ -118,7 +133,7 @@ impl Tree {
     }
 
     /// Adds the targets of token `k`'s synchronization when it has a single body.
-    fn expand(
+    pub(super) fn expand(
         &mut self,
         m: &Model,
         k: usize,
@@ -130,7 +145,7 @@ impl Tree {
         let vals = ground(body, &req.args);
         let mut ids = vec![k];
         for (j, target) in body.body.targets.iter().enumerate() {
-            if self.toks.len() >= MAX_TOKENS {
+            if self.toks.len() >= self.cap {
                 return;
             }
             let args = body.scope.args[j + 1].iter().map(|&v| vals[v]).collect();
@@ -158,7 +173,7 @@ impl Tree {
         }
     }
 
-    fn solve(&mut self, horizon: i64) {
+    pub(super) fn solve(&mut self, horizon: i64) {
         let n = 1 + 2 * self.toks.len();
         let mut d = vec![vec![INF; n]; n];
         for (i, row) in d.iter_mut().enumerate() {
@@ -257,4 +272,9 @@ pub fn may_be_fact(m: &Model, req: &Req) -> bool {
             && e.sv == req.sv
             && !Req { sv: e.sv, value: e.value, args: e.args.clone() }.differs(req)
     })
+}
+
+/// The token a problem's element asks for.
+pub fn req_of(e: &crate::planner::model::Element) -> Req {
+    Req { sv: e.sv, value: e.value, args: e.args.clone() }
 }
