@@ -291,6 +291,17 @@ pub enum TokenPoint {
     Zero,
 }
 
+impl TokenPoint {
+    /// The same end of the token `map` gives for this one's index.
+    pub fn renumbered(self, map: impl Fn(usize) -> usize) -> TokenPoint {
+        match self {
+            TokenPoint::Start(t) => TokenPoint::Start(map(t)),
+            TokenPoint::End(t) => TokenPoint::End(map(t)),
+            TokenPoint::Zero => TokenPoint::Zero,
+        }
+    }
+}
+
 /// `bounds.lb <= to - from <= bounds.ub`.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub struct PointConstraint {
@@ -310,6 +321,21 @@ pub struct Relation {
     pub bounds: Vec<Interval>,
     pub constraints: Vec<PointConstraint>,
     pub origin: Origin,
+}
+
+impl Relation {
+    /// The relation between the tokens `map` gives for its tokens' indices (a plan's
+    /// tokens renumbered, or local indices placed among a plan's).
+    pub fn renumbered(&self, map: impl Fn(usize) -> usize) -> Relation {
+        let mut out = self.clone();
+        out.reference = map(self.reference);
+        out.target = self.target.map(&map);
+        for c in &mut out.constraints {
+            c.from = c.from.renumbered(&map);
+            c.to = c.to.renumbered(&map);
+        }
+        out
+    }
 }
 
 /// Which interval a primitive speaks of in a relation definition.

@@ -235,18 +235,7 @@ fn same(a: &Ask, b: &Ask) -> bool {
 
 /// A relation of local indices on global ones, placed at the plan's token `t`.
 fn renumber(rel: &Relation, map: &dyn Fn(usize) -> usize, t: &Token) -> Relation {
-    let mut out = rel.clone();
-    out.reference = map(rel.reference);
-    out.target = rel.target.map(map);
-    for c in &mut out.constraints {
-        for p in [&mut c.from, &mut c.to] {
-            *p = match *p {
-                TokenPoint::Start(i) => TokenPoint::Start(map(i)),
-                TokenPoint::End(i) => TokenPoint::End(map(i)),
-                TokenPoint::Zero => TokenPoint::Zero,
-            };
-        }
-    }
+    let mut out = rel.renumbered(map);
     out.origin = Origin { span: t.origin.span, what: format!("{} (synchronization)", rel.name) };
     out
 }

@@ -22,18 +22,7 @@ pub fn project_resources(plan: &Plan) -> Option<Plan> {
         if equalities[i] {
             continue;
         }
-        let mut r = r.clone();
-        r.reference = map(r.reference);
-        r.target = r.target.map(map);
-        for c in &mut r.constraints {
-            for p in [&mut c.from, &mut c.to] {
-                *p = match *p {
-                    TokenPoint::Start(t) => TokenPoint::Start(map(t)),
-                    TokenPoint::End(t) => TokenPoint::End(map(t)),
-                    TokenPoint::Zero => TokenPoint::Zero,
-                };
-            }
-        }
+        let r = r.renumbered(map);
         if r.target != Some(r.reference) {
             out.relations.push(r);
         }

@@ -202,11 +202,7 @@ fn reordered(plan: &Plan, orders: &[Vec<(usize, bool)>]) -> Plan {
 }
 
 fn renumber(plan: &mut Plan, map: impl Fn(usize) -> usize) {
-    let point = |p: TokenPoint| match p {
-        TokenPoint::Start(t) => TokenPoint::Start(map(t)),
-        TokenPoint::End(t) => TokenPoint::End(map(t)),
-        TokenPoint::Zero => TokenPoint::Zero,
-    };
+    let point = |p: TokenPoint| p.renumbered(&map);
     let n = plan.tokens().count();
     // a relation naming no token of the plan (E0314) keeps its index
     let keep = |t: usize| if t < n { map(t) } else { t };

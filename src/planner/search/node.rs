@@ -293,18 +293,7 @@ impl Node {
             let (a, b) = (self.point(c.from, map), self.point(c.to, map));
             self.constrain(a, b, c.bounds).map_err(|_| Fail)?;
         }
-        let mut r = r.clone();
-        r.reference = map[r.reference];
-        r.target = r.target.map(|t| map[t]);
-        for c in &mut r.constraints {
-            for p in [&mut c.from, &mut c.to] {
-                *p = match *p {
-                    TokenPoint::Start(i) => TokenPoint::Start(map[i]),
-                    TokenPoint::End(i) => TokenPoint::End(map[i]),
-                    TokenPoint::Zero => TokenPoint::Zero,
-                };
-            }
-        }
+        let r = r.renumbered(|i| map[i]);
         self.relations.push_back(Rc::new(r));
         Ok(())
     }

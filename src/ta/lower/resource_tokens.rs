@@ -17,7 +17,7 @@
 //!   automaton, and its relations to the other tokens are checked by the Observer as
 //!   every relation of the plan.
 
-use crate::ir::{Domain, Interval, Plan, PlanTimeline, StateVar, Token, TokenPoint, Value};
+use crate::ir::{Domain, Interval, Plan, PlanTimeline, StateVar, Token, Value};
 
 /// The plan (and the domain, when a resource token needed a state variable of its own)
 /// as the automata take them, and for each resource token (in `Plan::resource_tokens`
@@ -57,18 +57,7 @@ pub fn fold(domain: &Domain, plan: &Plan) -> Folded {
     }
     let map = |i: usize| if i >= n { index[i - n] } else { i };
     for r in &plan.resource_relations {
-        let mut r = r.clone();
-        r.reference = map(r.reference);
-        r.target = r.target.map(map);
-        for c in &mut r.constraints {
-            for p in [&mut c.from, &mut c.to] {
-                *p = match *p {
-                    TokenPoint::Start(t) => TokenPoint::Start(map(t)),
-                    TokenPoint::End(t) => TokenPoint::End(map(t)),
-                    TokenPoint::Zero => TokenPoint::Zero,
-                };
-            }
-        }
+        let r = r.renumbered(map);
         // a resource token's equality with its twin is the twin itself
         if r.target != Some(r.reference) {
             out.relations.push(r);
