@@ -49,9 +49,53 @@ fn is_space(b: u8) -> bool {
     matches!(b, b' ' | b'\t' | b'\n' | b'\r')
 }
 
-/// The offset of the first `byte` in `bytes` from `from`.
+/// How many bytes a search looks at one by one before it calls `memchr` (whose call
+/// costs more than a short value's or a line end's bytes).
+const SHORT: usize = 32;
+
+/// The offset of the first `byte` in `bytes` from `from`: the first [`SHORT`] bytes
+/// one by one, the rest by `memchr` (a vector of bytes at a time).
 fn find_byte(bytes: &[u8], from: usize, byte: u8) -> Option<usize> {
-    bytes[from..].iter().position(|&b| b == byte).map(|i| from + i)
+    let rest = &bytes[from..];
+    let head = &rest[..rest.len().min(SHORT)];
+    match head.iter().position(|&b| b == byte) {
+        Some(i) => Some(from + i),
+        None => memchr::memchr(byte, &rest[head.len()..]).map(|i| from + head.len() + i),
+    }
+}
+
+/// Bytes an attribute's value is rewritten for: `&`, tab, line feed, carriage return.
+const fn value_specials() -> [bool; 256] {
+    let mut t = [false; 256];
+    t[b'&' as usize] = true;
+    t[b'\t' as usize] = true;
+    t[b'\n' as usize] = true;
+    t[b'\r' as usize] = true;
+    t
+}
+const VALUE_SPECIAL: [bool; 256] = value_specials();
+
+/// Bytes that end a tag's or an attribute's name: white space, `/`, `>`, `<`, `=`.
+const fn name_ends() -> [bool; 256] {
+    let mut t = [false; 256];
+    let ends = *b" \t\n\r/><=";
+    let mut i = 0;
+    while i < ends.len() {
+        t[ends[i] as usize] = true;
+        i += 1;
+    }
+    t
+}
+const NAME_END: [bool; 256] = name_ends();
+
+/// The offset of the first byte from `from` that ends a name ([`NAME_END`]).
+fn name_end(bytes: &[u8], from: usize) -> usize {
+    bytes[from..].iter().position(|&b| NAME_END[b as usize]).map_or(bytes.len(), |i| from + i)
+}
+
+/// The offset of the first byte from `from` that is not white space.
+fn skip_space(bytes: &[u8], from: usize) -> usize {
+    bytes[from..].iter().position(|&b| !is_space(b)).map_or(bytes.len(), |i| from + i)
 }
 
 /// The scanner: [`Scanner::next_token`] until `None`.
@@ -79,21 +123,26 @@ impl<'a> Scanner<'a> {
     pub fn next_token(&mut self) -> Result<Option<(Token<'a>, usize, usize)>, XmlError> {
         loop {
             let start = self.pos;
+            let bytes = self.text.as_bytes();
+            match bytes.get(start) {
+                None => {
+                    return match self.open.last() {
+                        Some(&(name, at)) => {
+                            error(at, at + 1 + name.len(), format!("`<{name}>` is never closed"))
+                        }
+                        None => Ok(None),
+                    };
+                }
+                Some(b'<') => {}
+                Some(_) => {
+                    // A run of character data, up to the next tag.
+                    let end = find_byte(bytes, start, b'<').unwrap_or(bytes.len());
+                    self.pos = end;
+                    return Ok(Some((Token::Text(&self.text[start..end]), start, end)));
+                }
+            }
             let rest = &self.text[start..];
-            if rest.is_empty() {
-                return match self.open.last() {
-                    Some(&(name, at)) => {
-                        error(at, at + 1 + name.len(), format!("`<{name}>` is never closed"))
-                    }
-                    None => Ok(None),
-                };
-            }
-            if !rest.starts_with('<') {
-                let end = find_byte(self.text.as_bytes(), start, b'<').unwrap_or(self.text.len());
-                self.pos = end;
-                return Ok(Some((Token::Text(&self.text[start..end]), start, end)));
-            }
-            let token = match rest.as_bytes().get(1) {
+            let token = match bytes.get(start + 1) {
                 Some(b'!') if rest.starts_with("<!--") => {
                     self.pos = self.past(start, 4, "-->", "a comment")?;
                     continue;
@@ -120,7 +169,8 @@ impl<'a> Scanner<'a> {
 
     /// The offset just past the first `close` after `start + skip`.
     fn past(&self, start: usize, skip: usize, close: &str, what: &str) -> Result<usize, XmlError> {
-        match self.text.get(start + skip..).and_then(|s| s.find(close)) {
+        let from = (start + skip).min(self.text.len());
+        match memchr::memmem::find(&self.text.as_bytes()[from..], close.as_bytes()) {
             Some(i) => Ok(start + skip + i + close.len()),
             None => error(
                 start,
@@ -154,7 +204,12 @@ impl<'a> Scanner<'a> {
             return error(start, self.text.len(), "an end tag is never closed");
         };
         let end = i + 1;
-        let name = self.text[start + 2..end - 1].trim_end();
+        let name = &self.text[start + 2..end - 1];
+        // White space before `>` is rare: trimmed only when the name ends in some.
+        let name = match name.as_bytes().last() {
+            Some(b) if b.is_ascii_alphanumeric() => name,
+            _ => name.trim_end(),
+        };
         match self.open.pop() {
             Some((open, _)) if open == name => {}
             Some((open, _)) => {
@@ -169,21 +224,26 @@ impl<'a> Scanner<'a> {
     /// `<name attrs>` or `<name attrs/>`, its attributes read on the way to its end.
     fn start_tag(&mut self, start: usize) -> Result<Token<'a>, XmlError> {
         let (text, bytes) = (self.text, self.text.as_bytes());
-        let mut i = start + 1;
-        while i < bytes.len() && !is_space(bytes[i]) && !matches!(bytes[i], b'/' | b'>' | b'<') {
-            i += 1;
+        // A name ends where an attribute's would, but for `=`, which a tag's name
+        // holds (and which then makes it no name).
+        let mut i = name_end(bytes, start + 1);
+        while bytes.get(i) == Some(&b'=') {
+            i = name_end(bytes, i + 1);
         }
         let name = &text[start + 1..i];
-        if !name.starts_with(|c: char| c.is_alphabetic() || c == '_' || c == ':') {
+        let first = name.as_bytes().first().copied().unwrap_or(b' ');
+        let named = if first.is_ascii() {
+            first.is_ascii_alphabetic() || first == b'_' || first == b':'
+        } else {
+            name.starts_with(char::is_alphabetic)
+        };
+        if !named {
             let end = self.tag_end(start);
             return error(start, end, "`<` not followed by an element's name");
         }
         self.attrs.clear();
         let (end, empty) = loop {
-            let mut j = i;
-            while j < bytes.len() && is_space(bytes[j]) {
-                j += 1;
-            }
+            let j = skip_space(bytes, i);
             match bytes.get(j) {
                 None => return error(start, text.len(), "a tag is never closed"),
                 Some(b'>') => break (j + 1, false),
@@ -237,25 +297,21 @@ impl<'a> Scanner<'a> {
 /// and the offset after it, or why it cannot be read.
 fn attribute(text: &str, at: usize) -> Result<((&str, &str), usize), String> {
     let bytes = text.as_bytes();
-    let mut i = at;
-    while i < bytes.len() && !is_space(bytes[i]) && !matches!(bytes[i], b'=' | b'>' | b'/') {
-        i += 1;
+    // An attribute's name ends as a tag's does, and at `=`; a `<` is in it (the tag
+    // scan tells `<` inside a tag from where the name ends).
+    let mut i = name_end(bytes, at);
+    while bytes.get(i) == Some(&b'<') {
+        i = name_end(bytes, i + 1);
     }
     let name = &text[at..i];
-    if name.is_empty() || name.contains(['"', '\'']) {
+    if name.is_empty() || name.bytes().any(|b| b == b'"' || b == b'\'') {
         return Err(format!("`{}` is not an attribute's name", head(&text[at..])));
     }
-    let skip = |mut i: usize| {
-        while i < bytes.len() && is_space(bytes[i]) {
-            i += 1;
-        }
-        i
-    };
-    i = skip(i);
+    i = skip_space(bytes, i);
     if bytes.get(i) != Some(&b'=') {
         return Err(format!("attribute `{name}` has no `=` and value"));
     }
-    i = skip(i + 1);
+    i = skip_space(bytes, i + 1);
     let quote = match bytes.get(i) {
         Some(&q @ (b'"' | b'\'')) => q,
         _ => return Err(format!("the value of attribute `{name}` is not quoted")),
@@ -274,7 +330,8 @@ fn head(s: &str) -> &str {
 /// An attribute's value as XML reads it: entity references replaced, each tab, line
 /// end or carriage return a space. Borrowed when there is nothing to replace.
 pub fn attribute_value(raw: &str) -> Result<Cow<'_, str>, String> {
-    if !raw.contains(['&', '\t', '\n', '\r']) {
+    // Values are short: a byte loop, no search set up.
+    if !raw.bytes().any(|b| VALUE_SPECIAL[b as usize]) {
         return Ok(Cow::Borrowed(raw));
     }
     let spaced = raw.replace("\r\n", " ").replace(['\t', '\n', '\r'], " ");
@@ -284,7 +341,11 @@ pub fn attribute_value(raw: &str) -> Result<Cow<'_, str>, String> {
 /// Character data as XML reads it: entity references replaced, line ends `\n`.
 /// Borrowed when there is nothing to replace.
 pub fn text_value(raw: &str) -> Result<Cow<'_, str>, String> {
-    if !raw.contains(['&', '\r']) {
+    let plain = match raw.len() {
+        0..SHORT => !raw.bytes().any(|b| b == b'&' || b == b'\r'),
+        _ => memchr::memchr2(b'&', b'\r', raw.as_bytes()).is_none(),
+    };
+    if plain {
         return Ok(Cow::Borrowed(raw));
     }
     let lines = raw.replace("\r\n", "\n").replace('\r', "\n");
