@@ -7,8 +7,9 @@
 //! `(A, l, u, C)` is two contingent edges, A→C with `u` and C→A with `−l`. A node
 //! named `Z` is the origin (point 0); without one, `Z` is added, unconstrained.
 
+use super::graphml_links::{Case, Half, bad, case_of, links};
 use super::intern::{FastMap, Names};
-use super::network::{Link, Network, Requirement, named};
+use super::network::{Network, Requirement, named};
 use super::xml::{self, Scanner, Token};
 use crate::diagnostic::Diagnostic;
 use crate::source::{FileId, Span};
@@ -44,9 +45,13 @@ fn field_of(name: &str) -> Field {
     }
 }
 
-/// An edge as written: its ends interned ([`Names`]), every string borrowed from the
-/// text unless it held entity references.
-struct RawEdge<'a> {
+/// The edge being read: its start tag's attributes and the data met so far inside it,
+/// every string borrowed from the text unless it held entity references. It is made
+/// into a requirement (or a half of a contingent link) at its end tag, so that no
+/// edge is kept as written.
+struct Pending<'a> {
+    /// Its number among the file's edges, for the order of the errors.
+    ordinal: usize,
     id: Cow<'a, str>,
     from: u32,
     to: u32,
@@ -56,16 +61,38 @@ struct RawEdge<'a> {
     at: Span,
 }
 
-/// What the reader has seen so far.
+/// An edge one of whose ends no `<node>` had declared when it was read (GraphML
+/// allows edges before nodes): resolved at the end of the file.
+struct Unresolved<'a> {
+    ordinal: usize,
+    id: Cow<'a, str>,
+    from: u32,
+    to: u32,
+    at: Span,
+    /// The requirement made of it, whose points are filled in then.
+    requirement: Option<usize>,
+}
+
+/// What the reader has seen so far: the network, built as the elements come.
 struct Scan<'a> {
+    file: FileId,
     /// Key ids and the field each names.
     keys: FastMap<Cow<'a, str>, Field>,
     name: Option<Cow<'a, str>>,
     /// Every node id met, as a node or as an edge's end (`Z` first).
     names: Names<'a>,
-    /// The names declared by `<node>` elements, in order.
-    nodes: Vec<u32>,
-    edges: Vec<RawEdge<'a>>,
+    /// The point of each interned name, once a `<node>` declared it (`Z`: point 0).
+    point: Vec<Option<usize>>,
+    net: Network,
+    /// The edge being read, and how many edges were met.
+    edge: Option<Pending<'a>>,
+    edges: usize,
+    unresolved: Vec<Unresolved<'a>>,
+    /// The contingent edges, their ends as interned names.
+    halves: Vec<((u32, u32), Half<'a>)>,
+    /// The first edge that cannot be read, and why (told once the file is read
+    /// through, unless an earlier edge names no node).
+    failed: Option<(usize, Diagnostic)>,
     /// The field of the `<data>` being read, inside an edge.
     data: Option<Field>,
     in_edge: bool,
@@ -74,15 +101,27 @@ struct Scan<'a> {
 impl<'a> Scan<'a> {
     /// Room for the nodes and edges a text of `bytes` bytes may hold (the CSTNU Tool
     /// writes about 120 bytes an edge, 70 a node), so that the vectors grow rarely.
-    fn with_room(bytes: usize) -> Scan<'a> {
-        let mut names = Names::with_capacity(bytes / 512 + 8);
+    fn with_room(file: FileId, bytes: usize) -> Scan<'a> {
+        let nodes = bytes / 512 + 8;
+        let mut names = Names::with_capacity(nodes);
         names.intern(Cow::Borrowed("Z"));
+        let mut point = Vec::with_capacity(nodes);
+        point.push(Some(Network::ZERO));
+        let mut net = Network::new("");
+        net.points.reserve(nodes);
+        net.requirements.reserve(bytes / 128 + 8);
         Scan {
+            file,
             keys: FastMap::default(),
             name: None,
             names,
-            nodes: Vec::with_capacity(bytes / 512 + 8),
-            edges: Vec::with_capacity(bytes / 128 + 8),
+            point,
+            net,
+            edge: None,
+            edges: 0,
+            unresolved: Vec::new(),
+            halves: Vec::new(),
+            failed: None,
             data: None,
             in_edge: false,
         }
@@ -92,11 +131,12 @@ impl<'a> Scan<'a> {
 /// Reads an STNU; errors are E0702 at the offending element. One streaming pass over
 /// `text` ([`xml::Scanner`]): attribute values and data text are slices of `text`
 /// (copied only when they hold entity references), node ids are interned as they
-/// come, edges are resolved to points once every node is known (GraphML allows edges
-/// before nodes).
+/// come, and each edge becomes a requirement of the network at its end tag; an edge
+/// whose end is declared later (GraphML allows edges before nodes) is resolved to
+/// its points at the end.
 pub fn read(file: FileId, text: &str) -> Result<Network, Diagnostic> {
     let mut scanner = Scanner::new(text);
-    let mut scan = Scan::with_room(text.len());
+    let mut scan = Scan::with_room(file, text.len());
     loop {
         let (token, start, end) = match scanner.next_token() {
             Ok(Some(t)) => t,
@@ -121,11 +161,14 @@ pub fn read(file: FileId, text: &str) -> Result<Network, Diagnostic> {
                 scan.data_text(piece);
             }
             Token::End { name: "data" } => scan.data = None,
-            Token::End { name: "edge" } => scan.in_edge = false,
+            Token::End { name: "edge" } => {
+                scan.in_edge = false;
+                scan.end_edge();
+            }
             _ => {}
         }
     }
-    build(file, scan)
+    scan.build()
 }
 
 /// The attributes of an element the reader looks at.
@@ -182,22 +225,24 @@ impl<'a> Scan<'a> {
                 self.name = Some(or_empty(p.id)).filter(|n| !n.is_empty())
             }
             "node" => {
-                let n = self.names.intern(or_empty(p.id));
-                self.nodes.push(n);
+                let n = self.intern(or_empty(p.id)) as usize;
+                if self.point[n].is_none() {
+                    self.point[n] = Some(self.net.add_point(self.names.names[n].as_ref()));
+                }
             }
             "edge" => {
-                let from = self.names.intern(or_empty(p.source));
-                let to = self.names.intern(or_empty(p.target));
-                self.edges.push(RawEdge {
-                    id: or_empty(p.id),
-                    from,
-                    to,
-                    ty: None,
-                    value: None,
-                    labeled: None,
-                    at,
-                });
+                self.end_edge();
+                let from = self.intern(or_empty(p.source));
+                let to = self.intern(or_empty(p.target));
+                let id = or_empty(p.id);
+                let ordinal = self.edges;
+                self.edges += 1;
+                let (ty, value, labeled) = (None, None, None);
+                self.edge = Some(Pending { ordinal, id, from, to, ty, value, labeled, at });
                 self.in_edge = open;
+                if !open {
+                    self.end_edge();
+                }
             }
             "data" => {
                 let k = or_empty(p.key);
@@ -209,9 +254,18 @@ impl<'a> Scan<'a> {
         Ok(())
     }
 
+    /// The number of `name`, with room for its point.
+    fn intern(&mut self, name: Cow<'a, str>) -> u32 {
+        let n = self.names.intern(name);
+        if n as usize == self.point.len() {
+            self.point.push(None);
+        }
+        n
+    }
+
     /// A piece of a `<data>`'s text in an edge (comments split the text in pieces).
     fn data_text(&mut self, piece: Cow<'a, str>) {
-        let (Some(field), Some(edge)) = (self.data, self.edges.last_mut()) else { return };
+        let (Some(field), Some(edge)) = (self.data, self.edge.as_mut()) else { return };
         let slot = match field {
             Field::Type => &mut edge.ty,
             Field::Value => &mut edge.value,
@@ -219,204 +273,143 @@ impl<'a> Scan<'a> {
             Field::Other => return,
         };
         let piece = match piece {
-            Cow::Borrowed(s) => Cow::Borrowed(s.trim()),
-            Cow::Owned(s) => Cow::Owned(s.trim().to_string()),
+            Cow::Borrowed(s) => Cow::Borrowed(trim(s)),
+            Cow::Owned(s) => Cow::Owned(trim(&s).to_string()),
         };
         match slot {
             None => *slot = Some(piece),
             Some(s) => s.to_mut().push_str(&piece),
         }
     }
-}
 
-fn bad(file: FileId, start: u32, end: u32, msg: String) -> Diagnostic {
-    Diagnostic::error("E0702", msg).at(Span { file, start, end: end.max(start) }, "here")
-}
-
-/// A contingent edge as read: its `Value`, its case value (`LC(C):l` on `A→C`,
-/// `UC(C):−u` on `C→A`, as the CSTNU Tool writes them), or both.
-struct Half<'a> {
-    value: Option<i64>,
-    case: Option<Case<'a>>,
-    at: Span,
-    id: &'a str,
-}
-
-/// `LC(node):w` (`upper` false) or `UC(node):w`.
-#[derive(Clone, Copy)]
-struct Case<'a> {
-    upper: bool,
-    node: &'a str,
-    weight: i64,
-}
-
-fn case_value(s: &str) -> Option<Case<'_>> {
-    let upper = match s.get(..3)? {
-        "LC(" => false,
-        "UC(" => true,
-        _ => return None,
-    };
-    let (node, w) = s[3..].split_once("):")?;
-    Some(Case { upper, node: node.trim(), weight: w.trim().parse().ok()? })
-}
-
-fn build(file: FileId, scan: Scan) -> Result<Network, Diagnostic> {
-    let mut net = Network::new(scan.name.map(Cow::into_owned).unwrap_or_default());
-    // The point of each interned name: `Z` is point 0, the nodes follow in order.
-    let mut point: Vec<Option<usize>> = vec![None; scan.names.names.len()];
-    point[0] = Some(Network::ZERO);
-    net.points.reserve(scan.nodes.len());
-    for &n in &scan.nodes {
-        if point[n as usize].is_none() {
-            point[n as usize] = Some(net.add_point(scan.names.names[n as usize].as_ref()));
+    /// The edge being read, made into a requirement or a half of a link (nothing
+    /// once an edge could not be read: a later one cannot tell an earlier error).
+    fn end_edge(&mut self) {
+        let Some(e) = self.edge.take() else { return };
+        if self.failed.is_some() {
+            return;
         }
-    }
-    net.requirements.reserve(scan.edges.len());
-    let mut halves = Vec::new();
-    for e in &scan.edges {
-        let err = |msg: String| bad(file, e.at.start, e.at.end, msg);
-        let point = |n: u32| {
-            point[n as usize].ok_or_else(|| {
-                let name = &scan.names.names[n as usize];
-                err(format!("edge `{}` names no node `{name}`", e.id))
-            })
-        };
-        let (from, to) = (point(e.from)?, point(e.to)?);
-        let case = match e.labeled.as_deref() {
-            None | Some("") => None,
-            Some(s) => Some(case_value(s).ok_or_else(|| {
-                err(format!(
-                    "edge `{}` has LabeledValue `{s}`, not `LC(node):integer` or `UC(node):integer`",
-                    e.id
-                ))
-            })?),
-        };
-        let value =
-            match e.value.as_deref() {
-                None if case.is_some() => None,
-                v => {
-                    let v = v.unwrap_or("");
-                    Some(v.parse::<i64>().map_err(|_| {
-                        err(format!("edge `{}` has Value `{v}`, not an integer", e.id))
-                    })?)
-                }
-            };
-        let ty = e.ty.as_deref().unwrap_or("requirement");
-        if is(ty, &["requirement", "normal", "derived", "internal"]) {
-            // An edge with a case value alone is a wait a check derived: implied.
-            if let Some(weight) = value {
+        let ends = self.point[e.from as usize].zip(self.point[e.to as usize]);
+        let class = classify(&e);
+        let mut requirement = None;
+        match class {
+            Err(msg) => {
+                let d = bad(self.file, e.at.start, e.at.end, msg);
+                self.failed = Some((e.ordinal, d));
+            }
+            Ok(Class::Requirement(weight)) => {
                 let mut what = String::with_capacity(5 + e.id.len());
                 what.push_str("edge ");
                 what.push_str(&e.id);
-                net.requirements.push(Requirement { from, to, weight, origin: named(what) });
+                let (from, to) = ends.unwrap_or((Network::ZERO, Network::ZERO));
+                requirement = Some(self.net.requirements.len());
+                let origin = named(what);
+                self.net.requirements.push(Requirement { from, to, weight, origin });
             }
-        } else if is(ty, &["contingent"]) {
-            halves.push(((from, to), Half { value, case, at: e.at, id: &e.id }));
-        } else {
-            return Err(err(format!("edge `{}` has Type `{}`", e.id, ty.to_ascii_lowercase())));
+            // An edge with a case value alone is a wait a check derived: implied.
+            Ok(Class::Wait) => {}
+            Ok(Class::Contingent(value, case)) => {
+                let half = Half { value, case, at: e.at, id: e.id.clone() };
+                self.halves.push(((e.from, e.to), half));
+            }
+        }
+        if ends.is_none() {
+            let Pending { ordinal, id, from, to, at, .. } = e;
+            self.unresolved.push(Unresolved { ordinal, id, from, to, at, requirement });
         }
     }
-    links(file, &halves, &mut net)?;
-    net.validate().map_err(|m| Diagnostic::error("E0703", m))?;
-    Ok(net)
+
+    /// The network, once the file is read through: the edges whose ends came later
+    /// resolved, the first edge that could not be read told, the links paired.
+    fn build(mut self) -> Result<Network, Diagnostic> {
+        self.end_edge();
+        let file = self.file;
+        let last = self.failed.as_ref().map_or(usize::MAX, |(ordinal, _)| *ordinal);
+        for u in self.unresolved.iter().take_while(|u| u.ordinal <= last) {
+            let point = |n: u32| {
+                self.point[n as usize].ok_or_else(|| {
+                    let name = &self.names.names[n as usize];
+                    let msg = format!("edge `{}` names no node `{name}`", u.id);
+                    bad(file, u.at.start, u.at.end, msg)
+                })
+            };
+            let (from, to) = (point(u.from)?, point(u.to)?);
+            if let Some(r) = u.requirement {
+                (self.net.requirements[r].from, self.net.requirements[r].to) = (from, to);
+            }
+        }
+        if let Some((_, d)) = self.failed {
+            return Err(d);
+        }
+        let mut net = self.net;
+        net.name = self.name.map(Cow::into_owned).unwrap_or_default();
+        let point = &self.point;
+        let halves: Vec<((usize, usize), Half)> = self
+            .halves
+            .into_iter()
+            .filter_map(|((f, t), h)| Some(((point[f as usize]?, point[t as usize]?), h)))
+            .collect();
+        links(file, &halves, &mut net)?;
+        net.validate().map_err(|m| Diagnostic::error("E0703", m))?;
+        Ok(net)
+    }
+}
+
+/// `s` without white space around it (most data text has none: then it is not
+/// searched).
+fn trim(s: &str) -> &str {
+    match (s.as_bytes().first(), s.as_bytes().last()) {
+        (Some(a), Some(b)) if a.is_ascii_graphic() && b.is_ascii_graphic() => s,
+        _ => s.trim(),
+    }
+}
+
+/// What an edge is, once read.
+enum Class<'a> {
+    /// A requirement edge with its Value.
+    Requirement(i64),
+    /// A requirement edge with a case value alone.
+    Wait,
+    /// A contingent edge: its Value, its case value, or both.
+    Contingent(Option<i64>, Option<Case<'a>>),
+}
+
+/// The class of edge `e`, or why it is none (its LabeledValue, then its Value, then
+/// its Type).
+fn classify<'a>(e: &Pending<'a>) -> Result<Class<'a>, String> {
+    let case = match &e.labeled {
+        None => None,
+        Some(s) if s.is_empty() => None,
+        Some(s) => Some(case_of(s).ok_or_else(|| {
+            format!(
+                "edge `{}` has LabeledValue `{s}`, not `LC(node):integer` or `UC(node):integer`",
+                e.id
+            )
+        })?),
+    };
+    let value = match e.value.as_deref() {
+        None if case.is_some() => None,
+        v => {
+            let v = v.unwrap_or("");
+            Some(
+                v.parse::<i64>()
+                    .map_err(|_| format!("edge `{}` has Value `{v}`, not an integer", e.id))?,
+            )
+        }
+    };
+    let ty = e.ty.as_deref().unwrap_or("requirement");
+    if is(ty, &["requirement", "normal", "derived", "internal"]) {
+        Ok(value.map_or(Class::Wait, Class::Requirement))
+    } else if is(ty, &["contingent"]) {
+        Ok(Class::Contingent(value, case))
+    } else {
+        Err(format!("edge `{}` has Type `{}`", e.id, ty.to_ascii_lowercase()))
+    }
 }
 
 fn is(ty: &str, names: &[&str]) -> bool {
-    names.iter().any(|n| ty.eq_ignore_ascii_case(n))
-}
-
-/// Is `h` the `A→C` edge of its link: a non-negative Value, or a lower-case value alone?
-fn forward(h: &Half) -> bool {
-    match (h.value, h.case) {
-        (Some(w), _) => w >= 0,
-        (None, Some(c)) => !c.upper,
-        (None, None) => false,
-    }
-}
-
-/// The contingent links: each `A→C` edge with its companion `C→A` (of two contingent
-/// edges between the same points in the same direction, the later counts), in the
-/// order of the file; the upper bound is the Value of `A→C` or minus the `UC(C)`
-/// value of `C→A`, the lower bound minus the Value of `C→A` or the `LC(C)` value of
-/// `A→C` (equal when both are given).
-fn links(
-    file: FileId,
-    halves: &[((usize, usize), Half)],
-    net: &mut Network,
-) -> Result<(), Diagnostic> {
-    let mut last: FastMap<(usize, usize), usize> = FastMap::default();
-    for (i, (ends, _)) in halves.iter().enumerate() {
-        last.insert(*ends, i);
-    }
-    for (i, &((a, c), ref fwd)) in halves.iter().enumerate() {
-        if last[&(a, c)] != i || !forward(fwd) {
-            continue;
-        }
-        let err = |at: Span, msg: String| bad(file, at.start, at.end, msg);
-        let Some(back) = last.get(&(c, a)).map(|&j| &halves[j].1) else {
-            let id = fwd.id;
-            return Err(err(
-                fwd.at,
-                format!("contingent edge `{id}` has no companion edge from its target back"),
-            ));
-        };
-        let (upper, lower) = bounds(fwd, back, &net.points[c]).map_err(|(at, m)| err(at, m))?;
-        net.links.push(Link {
-            activation: a,
-            contingent: c,
-            lower,
-            upper,
-            origin: named(format!("contingent link {}/{}", fwd.id, back.id)),
-        });
-    }
-    if last.len() != 2 * net.links.len() {
-        return Err(Diagnostic::error(
-            "E0702",
-            "a contingent edge has a negative value in both directions or no companion",
-        ));
-    }
-    Ok(())
-}
-
-/// `(upper, lower)` of the link `fwd` (`A→C`) and `back` (`C→A`) write, `c` naming C.
-fn bounds(fwd: &Half, back: &Half, c: &str) -> Result<(i64, i64), (Span, String)> {
-    let case = |h: &Half, upper: bool| -> Result<Option<i64>, (Span, String)> {
-        match h.case {
-            None => Ok(None),
-            Some(k) if k.upper == upper && k.node == c => Ok(Some(k.weight)),
-            Some(k) => {
-                let want = if upper { "UC" } else { "LC" };
-                let got = if k.upper { "UC" } else { "LC" };
-                Err((
-                    h.at,
-                    format!(
-                        "contingent edge `{}` has the case value {got}({}): its link's is {want}({c})",
-                        h.id, k.node
-                    ),
-                ))
-            }
-        }
-    };
-    let one = |a: Option<i64>, b: Option<i64>, what: &str| match (a, b) {
-        (Some(x), Some(y)) if x != y => Err((
-            fwd.at,
-            format!(
-                "contingent link `{}/{}` has two {what} bounds, {x} and {y} (its Value and its case value)",
-                fwd.id, back.id
-            ),
-        )),
-        (Some(x), _) | (None, Some(x)) => Ok(x),
-        (None, None) => Err((
-            fwd.at,
-            format!(
-                "contingent link `{}/{}` has no {what} bound: give a Value or a case value",
-                fwd.id, back.id
-            ),
-        )),
-    };
-    let upper = one(fwd.value, case(back, true)?.map(|w| -w), "upper")?;
-    let lower = one(back.value.map(|w| -w), case(fwd, false)?, "lower")?;
-    Ok((upper, lower))
+    // As written, most often; else in another case.
+    names.contains(&ty) || names.iter().any(|n| ty.eq_ignore_ascii_case(n))
 }
 
 fn esc(s: &str) -> String {
@@ -600,6 +593,24 @@ mod tests {
                 "1&bogus;",
             ),
             (
+                "<edge id=\"a\" source=\"A\" target=\"Q\"><data key=\"Value\">1</data></edge><edge id=\"b\" source=\"A\" target=\"C\"><data key=\"Value\">x</data></edge>",
+                "E0702",
+                "edge `a` names no node `Q`",
+                "<edge id=\"a\" source=\"A\" target=\"Q\">",
+            ),
+            (
+                "<edge id=\"b\" source=\"A\" target=\"C\"><data key=\"Value\">x</data></edge><edge id=\"a\" source=\"A\" target=\"Q\"><data key=\"Value\">1</data></edge>",
+                "E0702",
+                "edge `b` has Value `x`, not an integer",
+                "<edge id=\"b\" source=\"A\" target=\"C\">",
+            ),
+            (
+                "<edge id=\"b\" source=\"A\" target=\"Q\"><data key=\"Value\">x</data></edge>",
+                "E0702",
+                "edge `b` names no node `Q`",
+                "<edge id=\"b\" source=\"A\" target=\"Q\">",
+            ),
+            (
                 "<graph id=\"h\" id=\"i\"/>",
                 "E0702",
                 "bad attribute: `id` is given twice",
@@ -669,6 +680,26 @@ mod tests {
             .map(|l| (l.activation, l.contingent, l.lower, l.upper, l.origin.what.as_str()))
             .collect();
         assert_eq!(links, [(0, 1, 2, 4, "contingent link k/j")]);
+    }
+
+    /// GraphML allows edges before the nodes they join: they are resolved at the end,
+    /// in the file's order among the others.
+    #[test]
+    fn edges_may_come_before_their_nodes() {
+        let text = format!(
+            "{HEAD}<node id=\"A\"/><edge id=\"r\" source=\"A\" target=\"D\"><data key=\"Value\">5</data></edge>\
+             <edge id=\"s\" source=\"Z\" target=\"A\"><data key=\"Value\">1</data></edge>\
+             <edge id=\"k\" source=\"D\" target=\"C\"><data key=\"t\">contingent</data><data key=\"LabeledValue\">LC(C&#x29;:2</data></edge>\
+             <edge id=\"j\" source=\"C\" target=\"D\"><data key=\"t\">contingent</data><data key=\"Value\">-2</data><data key=\"LabeledValue\">UC(C):-4</data></edge>\
+             <node id=\"C\"/><node id=\"D\"/></graph></graphml>"
+        );
+        let net = read(FileId(0), &text).unwrap_or_else(|d| panic!("{}", d.message));
+        assert_eq!(net.points, ["Z", "A", "C", "D"]);
+        let reqs: Vec<_> = net.requirements.iter().map(|r| (r.from, r.to, r.weight)).collect();
+        assert_eq!(reqs, [(1, 3, 5), (0, 1, 1)]);
+        let links: Vec<_> =
+            net.links.iter().map(|l| (l.activation, l.contingent, l.lower, l.upper)).collect();
+        assert_eq!(links, [(3, 2, 2, 4)]);
     }
 
     /// The CSTNU Tool's contingent links: case values alone, Values alone, both

@@ -20,6 +20,7 @@
 mod dc;
 mod dispatch;
 pub mod graphml;
+mod graphml_links;
 mod intern;
 mod network;
 mod recognise;
