@@ -23,8 +23,9 @@
 //! evidence is that cycle, its derived edges expanded into the network's own edges.
 
 use super::dc::{CycleEdge, NotDc};
+use super::intern::FastMap;
 use super::network::{Link, Network, Point};
-use std::collections::{HashMap, VecDeque};
+use std::collections::VecDeque;
 
 use super::search::{Dijkstra, EdgeId, NONE};
 
@@ -139,10 +140,12 @@ struct Graph {
     lower: Vec<EdgeId>,
     /// Each derived edge's path: edge ids from its `from` to its `to`.
     paths: Vec<Vec<EdgeId>>,
-    by_pair: HashMap<(Point, Point), EdgeId>,
+    by_pair: FastMap<(Point, Point), EdgeId>,
     /// The potential (shortest distances in `P` from a virtual source joined to
     /// every point by 0), its predecessor edges, and the Bellman–Ford queue.
     h: Vec<i64>,
+    /// The least of `h` (which only ever decreases).
+    min_h: i64,
     pred: Vec<EdgeId>,
     queued: Vec<bool>,
     queue: VecDeque<Point>,
@@ -172,7 +175,17 @@ impl Graph {
             upper.push(edges.len());
             edges.push(Edge { from: c, to: a, weight: -u, kind: Kind::Upper(k) });
         }
-        let (mut out, mut inn) = (vec![Vec::new(); n], vec![Vec::new(); n]);
+        // Each point's lists made at their size (and a little room for the derived
+        // edges), not grown an edge at a time.
+        let (mut degree_out, mut degree_in) = (vec![0u32; n], vec![0u32; n]);
+        for e in edges.iter().filter(|e| !matches!(e.kind, Kind::Upper(_))) {
+            degree_out[e.from] += 1;
+            degree_in[e.to] += 1;
+        }
+        let lists = |d: Vec<u32>| -> Vec<Vec<EdgeId>> {
+            d.into_iter().map(|k| Vec::with_capacity(k as usize + 2)).collect()
+        };
+        let (mut out, mut inn) = (lists(degree_out), lists(degree_in));
         for (i, e) in edges.iter().enumerate() {
             if !matches!(e.kind, Kind::Upper(_)) {
                 out[e.from].push(i);
@@ -187,8 +200,9 @@ impl Graph {
             upper,
             lower: lower_edges,
             paths: Vec::new(),
-            by_pair: HashMap::new(),
+            by_pair: FastMap::default(),
             h: vec![0; n],
+            min_h: 0,
             pred: vec![NONE; n],
             queued: vec![true; n],
             queue: (0..n).collect(),
@@ -210,6 +224,7 @@ impl Graph {
                     continue;
                 }
                 self.h[v] = self.h[u] + weight;
+                self.min_h = self.min_h.min(self.h[v]);
                 self.pred[v] = e;
                 if !self.queued[v] {
                     self.queued[v] = true;
@@ -424,7 +439,7 @@ impl Graph {
     /// tightened (the potential is then brought up to date).
     fn search_lower(&mut self, net: &Network, k: usize) -> Result<bool, NotDc> {
         let Link { activation: a, contingent: c, lower, .. } = net.links[k];
-        let min_h = self.h.iter().copied().min().unwrap_or(0);
+        let min_h = self.min_h;
         let hc = self.h[c];
         self.scratch.state.reset();
         self.scratch.state.relax(c, 0, NONE);
