@@ -48,7 +48,12 @@ pub(super) fn run(
                 return Some(None);
             }
         };
-        return Some(decide(args, &net, None, session).0);
+        let code = decide(args, &net, None, session).0;
+        // Not dropped: the command ends with the verdict just printed, and the exit
+        // gives the memory back at once, where a drop frees each requirement's origin
+        // in turn (27,000 on the 2,500-node networks of the CSTNU Tool's generator).
+        std::mem::forget(net);
+        return Some(code);
     }
     if zones {
         return None;
