@@ -138,6 +138,8 @@ pub fn read(file: FileId, text: &str) -> Result<Network, Diagnostic> {
     let mut scanner = Scanner::new(text);
     let mut scan = Scan::with_room(file, text.len());
     loop {
+        // White space between tags is looked at only inside an edge's data.
+        scanner.skip_blank = !(scan.in_edge && scan.data.is_some());
         let (token, start, end) = match scanner.next_token() {
             Ok(Some(t)) => t,
             Ok(None) => break,

@@ -106,11 +106,15 @@ pub struct Scanner<'a> {
     open: Vec<(&'a str, usize)>,
     /// The last start or empty tag's attributes, `(name, value as written)`.
     attrs: Vec<(&'a str, &'a str)>,
+    /// Whether runs of white space between tags are passed over, not returned (set
+    /// by a reader while it looks at no character data: most of a GraphML file's).
+    pub skip_blank: bool,
 }
 
 impl<'a> Scanner<'a> {
     pub fn new(text: &'a str) -> Scanner<'a> {
-        Scanner { text, pos: 0, open: Vec::with_capacity(8), attrs: Vec::with_capacity(8) }
+        let (open, attrs) = (Vec::with_capacity(8), Vec::with_capacity(8));
+        Scanner { text, pos: 0, open, attrs, skip_blank: false }
     }
 
     /// The attributes of the last start or empty tag: `(name, value as written)`
@@ -138,6 +142,9 @@ impl<'a> Scanner<'a> {
                     // A run of character data, up to the next tag.
                     let end = find_byte(bytes, start, b'<').unwrap_or(bytes.len());
                     self.pos = end;
+                    if self.skip_blank && bytes[start..end].iter().all(|&b| is_space(b)) {
+                        continue;
+                    }
                     return Ok(Some((Token::Text(&self.text[start..end]), start, end)));
                 }
             }
@@ -416,6 +423,13 @@ mod tests {
             End { name: "g" },
         ];
         assert_eq!(tokens(text).unwrap(), want);
+        let mut s = Scanner::new(text);
+        s.skip_blank = true;
+        let mut blank_skipped = Vec::new();
+        while let Some((t, _, _)) = s.next_token().unwrap() {
+            blank_skipped.push(t);
+        }
+        assert_eq!(blank_skipped, want[1..]);
     }
 
     /// Each malformed text: the message and the text the error's range covers.
