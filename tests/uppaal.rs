@@ -986,6 +986,18 @@ const LANGUAGE: &[(&str, &str, &str, &str)] = &[
         "E0811",
     ),
     (
+        "struct: compared with a number in a function run on the state",
+        "typedef struct { int[0,9] id; bool busy; } job_t;\njob_t a;\nbool f() { return a == 0; }\nprocess P() { state s, c; init s; trans s -> c { guard f(); }; }\nsystem P;",
+        "",
+        "E0811",
+    ),
+    (
+        "struct: a call's struct compared in a function run on the state",
+        "typedef struct { int[0,9] id; bool busy; } job_t;\njob_t a = {3, true}, b;\njob_t mk() { return a; }\nbool eq() { return mk() == b; }\nbool ne() { return b != mk(); }\nprocess P() { state s, c, d; init s; trans s -> c { guard ne() && !eq(); assign b = a; }, c -> d { guard eq() && !ne(); }; }\nsystem P;",
+        "E<> P.d && b == a",
+        "sat",
+    ),
+    (
         "arrays compared with `==`",
         "int a[2] = {1, 2}, b[2];\nprocess P() { state s, c, d; init s; trans s -> c { assign b[0] = 1, b[1] = 2; }, c -> d { guard a == b; }; }\nsystem P;",
         "E<> P.d",

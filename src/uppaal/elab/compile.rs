@@ -572,29 +572,15 @@ impl<'a> Comp<'a> {
                     UnOp::BitNot => bin(BinOp::Sub, Term::Neg(a), Term::Int(1)),
                 }
             }
-            E::Binary(op @ (A::Eq | A::Ne), a, b, sp)
-                if matches!(self.whole(a), Ok(Some(_))) || matches!(self.whole(b), Ok(Some(_))) =>
-            {
-                match (self.whole(a)?, self.whole(b)?) {
-                    (Some(x), Some(y)) => self.compare(x, y, *op == A::Eq, *sp)?,
-                    _ => {
-                        return Err(self.err(
-                            "E0811",
-                            *sp,
-                            "a struct (or an array) compared with a value of another type",
-                            "different types",
-                        ));
-                    }
+            E::Binary(op @ (A::Eq | A::Ne), a, b, sp) => match (self.whole(a), self.whole(b)) {
+                (Ok(Some(x)), Ok(Some(y))) => self.compare(x, y, *op == A::Eq, *sp)?,
+                (Ok(Some(_)), other) | (other, Ok(Some(_))) => {
+                    other?;
+                    return Err(self.el.mixed_comparison(*sp));
                 }
-            }
-            E::Binary(op, a, b, _) => {
-                let (x, y) = (self.term(a)?, self.term(b)?);
-                match op {
-                    A::Imply => bin(BinOp::Or, Term::Not(Box::new(x)), y),
-                    A::Min | A::Max => Term::MinMax(*op == A::Max, Box::new(x), Box::new(y)),
-                    op => bin(binop(*op).expect("imply, <? and >? are above"), x, y),
-                }
-            }
+                _ => self.binary(*op, a, b)?,
+            },
+            E::Binary(op, a, b, _) => self.binary(*op, a, b)?,
             E::Cond(c, a, b, _) => Term::Cond(
                 Box::new(self.term(c)?),
                 Box::new(self.term(a)?),
@@ -654,14 +640,19 @@ impl<'a> Comp<'a> {
         })
     }
 
+    /// `a op b` of scalars.
+    fn binary(&mut self, op: A, a: &E, b: &E) -> R<Term> {
+        let (x, y) = (self.term(a)?, self.term(b)?);
+        Ok(match op {
+            A::Imply => bin(BinOp::Or, Term::Not(Box::new(x)), y),
+            A::Min | A::Max => Term::MinMax(op == A::Max, Box::new(x), Box::new(y)),
+            op => bin(binop(op).expect("imply, <? and >? are above"), x, y),
+        })
+    }
+
     fn call(&mut self, f: &str, args: &[E], sp: Sp) -> R<Term> {
         if self.record_of_call(f, sp)?.is_some() {
-            return Err(self.err(
-                "E0811",
-                sp,
-                format!("`{f}` returns a struct, used here as a number"),
-                "struct",
-            ));
+            return Err(self.el.struct_as_number(f, sp));
         }
         let (pre, id, out) = self.call_parts(f, args, sp)?;
         let call = Term::Call(id, out);

@@ -26,14 +26,7 @@ impl Exec<'_> {
             }
             E::Call(f, args, sp) => match self.invoke(f, args, *sp)? {
                 Operand::Value(v) => v,
-                Operand::Whole(_) => {
-                    return Err(self.err(
-                        "E0811",
-                        *sp,
-                        format!("`{f}` returns a struct, used here as a number"),
-                        "struct",
-                    ));
-                }
+                Operand::Whole(_) => return Err(self.el.struct_as_number(f, *sp)),
             },
             E::Unary(op, a, _) => {
                 let a = self.rv(a)?;
@@ -51,14 +44,7 @@ impl Exec<'_> {
                         let eq = self.equal(&p, &q, *sp)?;
                         if *op == A::Eq { eq } else { fold(Expr::Not(Box::new(eq))) }
                     }
-                    _ => {
-                        return Err(self.err(
-                            "E0811",
-                            *sp,
-                            "a struct (or an array) compared with a value of another type",
-                            "different types",
-                        ));
-                    }
+                    _ => return Err(self.el.mixed_comparison(*sp)),
                 }
             }
             E::Binary(op, a, b, _) => {
@@ -162,12 +148,7 @@ impl Exec<'_> {
     pub(super) fn whole(&mut self, e: &E) -> R<Place> {
         match self.operand(e)? {
             Operand::Whole(p) => Ok(p),
-            Operand::Value(_) => Err(self.err(
-                "E0811",
-                e.span(),
-                "an assignment between values of different types",
-                "different types",
-            )),
+            Operand::Value(_) => Err(self.el.unlike_assignment(e.span())),
         }
     }
 
@@ -185,12 +166,7 @@ impl Exec<'_> {
             _ => true,
         });
         if a.len() != b.len() || !p.same_shape(q) || !same_ranges {
-            return Err(self.err(
-                "E0811",
-                sp,
-                "a comparison between values of different types (UPPAAL compares structs and arrays of the same type)",
-                "different types",
-            ));
+            return Err(self.el.unlike_comparison(sp));
         }
         let mut all = Expr::Bool(true);
         for (x, y) in a.iter().zip(&b) {

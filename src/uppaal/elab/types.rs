@@ -194,6 +194,30 @@ impl Elab {
         Diagnostic::error(code, msg).at(self.span(sp), label.to_string())
     }
 
+    /// E0811: a struct (or an array) compared with a scalar.
+    pub(super) fn mixed_comparison(&self, sp: Sp) -> Diagnostic {
+        let msg = "a struct (or an array) compared with a value of another type";
+        self.err("E0811", sp, msg, "different types")
+    }
+
+    /// E0811: two structs (or arrays) of different types compared.
+    pub(super) fn unlike_comparison(&self, sp: Sp) -> Diagnostic {
+        let msg = "a comparison between values of different types (UPPAAL compares structs and arrays of the same type)";
+        self.err("E0811", sp, msg, "different types")
+    }
+
+    /// E0811: a struct (or an array) assigned from a value of another type.
+    pub(super) fn unlike_assignment(&self, sp: Sp) -> Diagnostic {
+        let msg = "an assignment between values of different types";
+        self.err("E0811", sp, msg, "different types")
+    }
+
+    /// E0811: the struct a call of `f` returns, used as a number.
+    pub(super) fn struct_as_number(&self, f: &str, sp: Sp) -> Diagnostic {
+        let msg = format!("`{f}` returns a struct, used here as a number");
+        self.err("E0811", sp, msg, "struct")
+    }
+
     /// The text of the model at `sp`, with XML's entities replaced, on one line.
     pub(super) fn snippet(&self, sp: Sp) -> String {
         let t = self.text.get(sp.0..sp.1).unwrap_or_default();

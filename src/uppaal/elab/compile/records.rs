@@ -39,12 +39,7 @@ impl Comp<'_> {
     pub(super) fn aggregate(&mut self, e: &E, t: &Ty) -> R<(Vec<Term>, Place)> {
         match self.whole(e)? {
             Some((pre, pl, u)) if u.size() == t.size() && same_layout(&u, t) => Ok((pre, pl)),
-            _ => Err(self.err(
-                "E0811",
-                e.span(),
-                "an assignment between values of different types",
-                "different types",
-            )),
+            _ => Err(self.el.unlike_assignment(e.span())),
         }
     }
 
@@ -108,12 +103,7 @@ impl Comp<'_> {
     pub(super) fn compare(&mut self, a: Whole, b: Whole, eq: bool, sp: Sp) -> R<Term> {
         let ((mut pre, pa, ta), (pre_b, pb, tb)) = (a, b);
         if ta.size() != tb.size() || !same_layout(&ta, &tb) {
-            return Err(self.err(
-                "E0811",
-                sp,
-                "a comparison between values of different types (UPPAAL compares structs and arrays of the same type)",
-                "different types",
-            ));
+            return Err(self.el.unlike_comparison(sp));
         }
         let n = ta.size();
         let mut all = Term::Int(1);
