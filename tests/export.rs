@@ -2,6 +2,8 @@
 //! rover plan; every XML well formed with all references resolved; JSON read back.
 
 mod builders;
+#[path = "support/headed.rs"]
+mod headed;
 
 use builders::*;
 use quick_xml::events::Event;
@@ -267,12 +269,9 @@ fn resource_observer_xml_is_well_formed_and_solves_alike() {
         (o.status.code(), String::from_utf8_lossy(&o.stdout).into_owned())
     };
     let mut n = 0;
-    for e in std::fs::read_dir(&dir).unwrap() {
-        let path = e.unwrap().path();
-        let text = std::fs::read_to_string(&path).unwrap();
-        let header = |key: &str| text.lines().find_map(|l| l.strip_prefix(key)).map(str::trim);
-        let Some(verdict) = header("// zones: ") else { continue };
-        let dom = dir.join(header("// domain: ").unwrap());
+    for file in headed::Headed::all(&dir) {
+        let Some(verdict) = file.header("zones") else { continue };
+        let (dom, path) = (file.domain(), &file.path);
         for encoding in ["paper", "plan2tiga"] {
             let out =
                 std::env::temp_dir().join(format!("tgac-observer-{}-{}", std::process::id(), n));

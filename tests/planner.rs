@@ -7,8 +7,11 @@
 //! STNU that the STNU path solves (the zone solver, with a line `// solve: auto`); `--timeout`
 //! ends cleanly with E0613.
 
+#[path = "support/headed.rs"]
+mod headed;
 mod support;
 
+use headed::Headed;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -111,16 +114,12 @@ fn problems_that_plan_give_the_tokens_they_expect() {
 /// line is `// check: CODE` gives that code under `tgac check` (an error: exit 1).
 #[test]
 fn resource_profiles_are_checked() {
-    let dir = Path::new(ROOT).join("tests/planner");
     let mut n = 0;
-    for e in std::fs::read_dir(&dir).unwrap() {
-        let path = e.unwrap().path();
-        let text = std::fs::read_to_string(&path).unwrap();
-        let Some(code) = text.lines().next().and_then(|l| l.strip_prefix("// check: ")) else {
+    for file in Headed::all(&Path::new(ROOT).join("tests/planner")) {
+        let Some(code) = file.text.lines().next().and_then(|l| l.strip_prefix("// check: ")) else {
             continue;
         };
-        let dom = text.lines().find_map(|l| l.strip_prefix("// domain: ")).unwrap();
-        let dom = dir.join(dom).display().to_string();
+        let (dom, path) = (file.domain().display().to_string(), &file.path);
         let (rc, _, err) = tgac(&["check", &dom, path.to_str().unwrap(), "--error-format", "json"]);
         assert_eq!(rc, if code.starts_with('E') { 1 } else { 0 }, "{}: {err}", path.display());
         assert!(err.contains(&format!("\"{code}\"")), "{}: {err}", path.display());
@@ -138,15 +137,11 @@ fn resource_profiles_are_checked() {
 /// state variable's token: each gets a token automaton of its own.
 #[test]
 fn resource_plans_are_decided_by_the_resource_observer() {
-    let dir = Path::new(ROOT).join("tests/planner");
     let mut n = 0;
-    for e in std::fs::read_dir(&dir).unwrap() {
-        let path = e.unwrap().path();
-        let text = std::fs::read_to_string(&path).unwrap();
-        let header = |key: &str| text.lines().find_map(|l| l.strip_prefix(key)).map(str::trim);
-        let Some(verdict) = header("// zones: ") else { continue };
-        let dom = dir.join(header("// domain: ").unwrap()).display().to_string();
-        let plan = path.to_str().unwrap();
+    for file in Headed::all(&Path::new(ROOT).join("tests/planner")) {
+        let Some(verdict) = file.header("zones") else { continue };
+        let dom = file.domain().display().to_string();
+        let plan = file.path.to_str().unwrap();
         let (rc, out, err) = tgac(&["solve", &dom, plan, "--algorithm", "zones", "--explain"]);
         assert_eq!(rc, 0, "{plan}: {err}");
         assert_eq!(out.lines().next(), Some(verdict), "{plan}: {out}");
@@ -163,7 +158,7 @@ fn resource_plans_are_decided_by_the_resource_observer() {
                 assert!(out.contains("5 runs, every constraint met"), "{plan}: {out}");
             }
         }
-        let Some(path) = header("// auto: ") else { continue };
+        let Some(path) = file.header("auto") else { continue };
         let (_, out, err) = tgac(&["solve", &dom, plan, "--error-format", "json"]);
         assert_eq!(out.lines().next(), Some(verdict), "{plan}: {out}");
         let why = if path == "stnu" { "on the STNU path" } else { "solved with zones" };
@@ -226,15 +221,12 @@ fn a_plan_with_resources_round_trips_and_the_zones_agree() {
 /// the unit plan, and `tgac solve` (zones, auto) gives the same verdict.
 #[test]
 fn platinum_plans_with_derived_resources_decide_as_their_unit_plans() {
-    let dir = Path::new(ROOT).join("tests/planner");
     let mut n = 0;
-    for e in std::fs::read_dir(&dir).unwrap() {
-        let path = e.unwrap().path();
-        let text = std::fs::read_to_string(&path).unwrap();
-        let header = |key: &str| text.lines().find_map(|l| l.strip_prefix(key)).map(str::trim);
-        let Some(unit) = header("// unit: ") else { continue };
-        let dom = dir.join(header("// domain: ").unwrap()).display().to_string();
-        let (plan, unit) = (path.display().to_string(), dir.join(unit).display().to_string());
+    for file in Headed::all(&Path::new(ROOT).join("tests/planner")) {
+        let Some(unit) = file.header("unit") else { continue };
+        let dom = file.domain().display().to_string();
+        let (plan, unit) = (file.path.display().to_string(), file.path.with_file_name(unit));
+        let unit = unit.display().to_string();
         let codes = |p: &str| {
             let (_, _, err) = tgac(&["check", &dom, p, "--error-format", "json"]);
             let v: Vec<&str> = ["E0332", "E0333", "N0334", "W0332"]
