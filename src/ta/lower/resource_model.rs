@@ -17,7 +17,10 @@
 
 use crate::ir::{Domain, Plan, ResourceKind, UseKind};
 use crate::source::Origin;
-use crate::ta::{BinOp, Expr, VarId};
+use crate::ta::{
+    BinOp, ClockAtom, ClockId, Edge, Expr, LocId, Network, Prop, RESOURCE_OBSERVER, Rel, VarId,
+    VarKind,
+};
 
 /// A bounded integer of the observer.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -77,6 +80,86 @@ impl Counter {
             Limit::AtMost(c) => hi > c,
             Limit::AtLeast(m) => lo < m,
         }
+    }
+}
+
+/// The counters' variables in a network being built (in the counters' order), and
+/// `res_clock`, reset whenever one changes (none without counters). Both encodings
+/// declare, change and check them alike; what differs is which edges carry a change.
+#[derive(Debug, Default)]
+pub struct CounterVars {
+    vars: Vec<VarId>,
+    clock: Option<ClockId>,
+}
+
+impl CounterVars {
+    /// Declares the variables of `counters`, each at `init` of its counter, and
+    /// `res_clock`.
+    pub fn declare(
+        net: &mut Network,
+        counters: &[Counter],
+        init: impl Fn(&Counter) -> i64,
+    ) -> Self {
+        let mut vars = Vec::new();
+        for c in counters {
+            let (min, max) = c.range();
+            let origin = Origin::generated(format!("{} {RESOURCE_OBSERVER}", c.origin.what));
+            vars.push(net.add_var(c.name.clone(), VarKind::Int { min, max }, init(c), origin));
+        }
+        let clock = (!counters.is_empty()).then(|| {
+            net.add_clock(
+                "res_clock",
+                Origin::generated("time since a resource counter last changed"),
+            )
+        });
+        CounterVars { vars, clock }
+    }
+
+    /// The updates of an edge of timeline `tl`, where `delta` says what each change of
+    /// that timeline adds, with the reset of `res_clock` when there are any.
+    pub fn update(
+        &self,
+        counters: &[Counter],
+        tl: usize,
+        delta: impl Fn(&Change) -> i64,
+        e: &mut Edge,
+    ) {
+        let mut changed = false;
+        for (c, &var) in counters.iter().zip(&self.vars) {
+            let d: i64 = c.changes.iter().filter(|x| x.timeline == tl).map(&delta).sum();
+            if d != 0 {
+                let op = if d > 0 { BinOp::Add } else { BinOp::Sub };
+                e.updates.push((var, Expr::bin(op, Expr::Var(var), Expr::Int(d.abs()))));
+                changed = true;
+            }
+        }
+        if let (true, Some(clock)) = (changed, self.clock) {
+            e.resets.push((clock, 0));
+        }
+    }
+
+    /// The observer's edges (nature's) from `ok` to `err`: a counter past its limit for
+    /// some time.
+    pub fn checks(&self, counters: &[Counter], ok: LocId, err: LocId) -> Vec<Edge> {
+        let Some(clock) = self.clock else { return Vec::new() };
+        let check = |(c, &var): (&Counter, &VarId)| {
+            let mut e = Edge::new(ok, err, false, c.origin.clone());
+            e.guard.and_data(c.passed(var));
+            e.guard.clocks.push(ClockAtom::new(clock, Rel::Gt, 0));
+            e
+        };
+        counters.iter().zip(&self.vars).map(check).collect()
+    }
+
+    /// Every counter within its limit (for a goal).
+    pub fn within(&self, counters: &[Counter]) -> Vec<Prop> {
+        let within = |(c, &var): (&Counter, &VarId)| Prop::Data(Expr::Not(Box::new(c.passed(var))));
+        counters.iter().zip(&self.vars).map(within).collect()
+    }
+
+    /// Whether there are counters (and so `res_clock`).
+    pub fn any(&self) -> bool {
+        self.clock.is_some()
     }
 }
 

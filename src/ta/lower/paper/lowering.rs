@@ -7,7 +7,7 @@ use crate::ir::{Domain, Interval, Plan};
 use crate::source::Origin;
 use crate::ta::lower::naming::{Event, horizon, network_name};
 use crate::ta::lower::options::{Options, Resolution, value_controllable};
-use crate::ta::lower::resource_model::Counter;
+use crate::ta::lower::resource_model::{Counter, CounterVars};
 use crate::ta::*;
 use std::collections::BTreeMap;
 
@@ -76,8 +76,7 @@ pub(super) struct Lowering<'a> {
     /// The resource observer's counters (see `resources`), their variables, and the
     /// clock reset whenever one changes.
     pub(super) counters: Vec<Counter>,
-    pub(super) counter_vars: Vec<VarId>,
-    pub(super) counter_clock: Option<ClockId>,
+    pub(super) counter_vars: CounterVars,
 }
 
 /// A parameter variable the controller chooses: the values it chooses from (codes;
@@ -129,8 +128,7 @@ impl<'a> Lowering<'a> {
             kept: vec![[true; 4]; plan.tokens().count()],
             diags: Vec::new(),
             counters: Vec::new(),
-            counter_vars: Vec::new(),
-            counter_clock: None,
+            counter_vars: CounterVars::default(),
         }
     }
 
