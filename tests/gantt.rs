@@ -102,3 +102,78 @@ fn resource_profiles_are_drawn_under_the_timelines() {
     }
     std::fs::remove_dir_all(&tmp).ok();
 }
+
+/// `simulate --gantt` on plans whose zones' model has tokens the plan has not (an
+/// unallocated interval made explicit before an unjoined token, a resource token on a
+/// timeline of its own): every run's end is drawn on its own token's window, inside
+/// its end window, and nature's tokens are drawn as nature's:
+/// `(domain, plan, nature's tokens)`.
+#[test]
+fn run_ends_are_drawn_on_their_own_tokens() {
+    let tmp = std::env::temp_dir().join(format!("tgac-gantt-runs-{}", std::process::id()));
+    std::fs::create_dir_all(&tmp).unwrap();
+    let cases: [(&str, &str, &[&str]); 2] =
+        [("tank", "tank_gap.plan", &[]), ("arms_during", "arms_during_ordered.tplan", &["lw"])];
+    for (ddl, plan, nature) in cases {
+        let svg = tmp.join(format!("{plan}.svg"));
+        let (ddl, path) = (format!("tests/planner/{ddl}.ddl"), format!("tests/planner/{plan}"));
+        let out = tgac(&["simulate", &ddl, &path, "--runs", "4", "--gantt", svg.to_str().unwrap()]);
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        let text = std::fs::read_to_string(&svg).unwrap();
+        let (windows, ticks) = (windows(&text), ticks(&text));
+        assert!(ticks.len() >= 4 * 6, "{plan}: {} ticks", ticks.len());
+        for &(x, y) in &ticks {
+            let on = windows
+                .iter()
+                .find(|w| (w.y - 2.0 - y).abs() < 0.01 && w.x <= x && x <= w.x + w.w + 0.01);
+            assert!(on.is_some(), "{plan}: the tick at ({x}, {y}) is on no window of its row");
+        }
+        for w in &windows {
+            let id = w.title.split(' ').next().unwrap();
+            let orange = w.fill == "#fde0be";
+            assert_eq!(orange, nature.contains(&id), "{plan}: {} drawn as nature's", w.title);
+        }
+    }
+    std::fs::remove_dir_all(&tmp).ok();
+}
+
+struct Window {
+    title: String,
+    x: f64,
+    y: f64,
+    w: f64,
+    fill: String,
+}
+
+/// The value of the attribute `name` in `tag`.
+fn attr<'t>(tag: &'t str, name: &str) -> &'t str {
+    let at = tag.find(&format!(" {name}=\"")).unwrap() + name.len() + 3;
+    &tag[at..at + tag[at..].find('"').unwrap()]
+}
+
+/// The token windows of a chart: `<g><title>…</title><rect …>`.
+fn windows(svg: &str) -> Vec<Window> {
+    let num = |tag: &str, name: &str| attr(tag, name).parse::<f64>().unwrap();
+    svg.split("<g><title>")
+        .skip(1)
+        .filter_map(|g| {
+            let (title, rest) = g.split_once("</title><rect")?;
+            let tag = &rest[..rest.find('>')?];
+            let fill = attr(tag, "fill").to_string();
+            let (x, y, w) = (num(tag, "x"), num(tag, "y"), num(tag, "width"));
+            Some(Window { title: title.to_string(), x, y, w, fill })
+        })
+        .collect()
+}
+
+/// The runs' ends: black vertical lines, `(x, top)`, drawn translucent (the legend's
+/// swatch is not).
+fn ticks(svg: &str) -> Vec<(f64, f64)> {
+    let num = |tag: &str, name: &str| attr(tag, name).parse::<f64>().unwrap();
+    svg.split("<line")
+        .skip(1)
+        .map(|l| &l[..l.find('>').unwrap()])
+        .filter(|tag| attr(tag, "stroke") == "black" && tag.contains(" opacity="))
+        .map(|tag| (num(tag, "x1"), num(tag, "y1")))
+        .collect()
+}

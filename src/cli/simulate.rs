@@ -310,12 +310,17 @@ fn draw(
     report: &Report,
     session: &mut Session,
 ) {
-    let nature = model.tokens.iter().map(|t| !t.controllable).collect();
-    let runs = report
-        .runs
-        .iter()
-        .map(|r| r.trace.iter().map(|e| (e.token, model.units(e.time))).collect())
-        .collect();
+    // the model's tokens may be more than the plan's, in another order (gaps made
+    // explicit, resource tokens on timelines of their own): drawn as the plan's
+    let of_plan = model.plan_tokens(plan);
+    let mut nature = vec![false; plan.token_count()];
+    for (t, g) in model.tokens.iter().zip(&of_plan) {
+        if let Some(g) = *g {
+            nature[g] = !t.controllable;
+        }
+    }
+    let end = |e: &crate::exec::Event| Some((of_plan[e.token]?, model.units(e.time)));
+    let runs = report.runs.iter().map(|r| r.trace.iter().filter_map(end).collect()).collect();
     args.gantt.write(session, plan, domain, nature, runs, &args.files);
 }
 

@@ -127,6 +127,25 @@ impl PlanModel {
         (lo, hi.max(lo))
     }
 
+    /// For each of the model's tokens, the same token of `plan`, the plan the model was
+    /// made from (its global index); `None` for a token the model adds: an unallocated
+    /// interval made explicit, a resource token on a timeline of its own
+    /// ([`zone_controller`]). The model's timelines begin with the plan's, each with the
+    /// plan's tokens in order, gaps (ids no token of the timeline has) between them.
+    pub fn plan_tokens(&self, plan: &Plan) -> Vec<Option<TokenId>> {
+        let mut next = vec![0; plan.timelines.len()];
+        let mut same = |t: &TokenInfo| {
+            let tl = plan.timelines.get(t.timeline)?;
+            let k = next[t.timeline];
+            if self.timelines[t.timeline] != tl.name || tl.tokens.get(k)?.id != t.name {
+                return None;
+            }
+            next[t.timeline] += 1;
+            Some(plan.token_index(t.timeline, k))
+        };
+        self.tokens.iter().map(&mut same).collect()
+    }
+
     /// A time in plan units.
     pub fn units(&self, t: Tick) -> f64 {
         t as f64 / self.ticks_per_unit as f64
