@@ -449,9 +449,52 @@ fn stnu_dispatcher_as_controller() {
     assert!(String::from_utf8_lossy(&out.stderr).contains("E1008"));
 }
 
+/// A plan with tokens no MEETS joins to the token before them, their starts bounded by
+/// relations: both controllers run it under every nature, each unallocated interval a
+/// token of the executive's model that the controller ends when the token after it
+/// starts (the dispatcher executes that start; the zones end the gap's edge).
+#[test]
+fn unjoined_tokens_start_when_their_gap_ends() {
+    let (ddl, plan) = ("examples/stnu/stnu.ddl", "tests/lower/unjoined.plan");
+    for controller in ["zones", "stnu"] {
+        for nature in ["random", "adversarial", "latest"] {
+            let out = tgac(&[
+                "simulate",
+                ddl,
+                plan,
+                "--controller",
+                controller,
+                "--nature",
+                nature,
+                "--runs",
+                "6",
+                "--format",
+                "json",
+            ]);
+            let what = format!("{controller}, {nature}");
+            assert!(out.status.success(), "{what}: {}", String::from_utf8_lossy(&out.stderr));
+            let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+            for run in v["runs"].as_array().unwrap() {
+                let at = |id: &str| {
+                    let e = run["trace"].as_array().unwrap().iter().find(|e| e["token"] == id);
+                    e.unwrap_or_else(|| panic!("{what}: {id} ends: {run}"))["time"]
+                        .as_f64()
+                        .unwrap()
+                };
+                // Busy 2 starts 1 to 2 after Wait 4 ends, and lasts 1 to 3 (nature's)
+                let (wait, busy_start, busy) = (at("4"), at("gap_2"), at("2"));
+                assert!((1.0..=2.0).contains(&(busy_start - wait)), "{what}: {run}");
+                assert!((1.0..=3.0).contains(&(busy - busy_start)), "{what}: {run}");
+                assert!(at("gap_5") - at("1") <= 3.0, "{what}: {run}");
+            }
+        }
+    }
+}
+
 /// `simulate --strategy FILE` runs the controller `solve --strategy FILE` wrote (the
 /// zone strategy as TIGA text and JSON, the STNU dispatcher as text and JSON) and
-/// gives the same runs as simulating after a solve, seed for seed; a file for
+/// gives the same runs as simulating after a solve, seed for seed (also on a plan
+/// with unjoined tokens); a file for
 /// another plan (E1020 by its fingerprint; E1013 without one, with W1020), a
 /// counter-play (E1015), a strategy edited so that it no longer wins (E1014), a
 /// malformed file (E1012) and `--controller stnu` with a zone strategy (E1016) are
@@ -470,6 +513,9 @@ fn simulate_from_a_strategy_file() {
         ("examples/stnu/stnu.ddl", "examples/stnu/dc.plan"),
         ("examples/rover/rover.ddl", "examples/rover/rover_1p1w.plan"),
     ];
+    // and a plan with unallocated intervals no token of its text writes (first: the
+    // checks below read the files of `cases`)
+    let unjoined = ("examples/stnu/stnu.ddl", "tests/lower/unjoined.plan");
     // STNU plans take the STNU path by default (the dispatcher's file, simulated as
     // `--controller stnu`); `--algorithm zones` writes the zone strategy.
     let forms = [
@@ -478,7 +524,7 @@ fn simulate_from_a_strategy_file() {
         ("d.txt", "auto", "stnu"),
         ("d.json", "auto", "stnu"),
     ];
-    for (ddl, plan) in cases {
+    for (ddl, plan) in std::iter::once(unjoined).chain(cases) {
         for (name, algorithm, controller) in forms {
             let file = f(name);
             let (code, _, err) =

@@ -22,7 +22,8 @@ pub struct StnuController {
 /// What [`stnu_controller`] found (made once per command: its size does not matter).
 #[allow(clippy::large_enum_variant)]
 pub enum Stnu {
-    /// The controller, and whether each token's end is the controller's.
+    /// The controller, and whether each token's end is the controller's (the tokens of
+    /// [`super::model_plan`]).
     Controller(StnuController, Vec<bool>),
     /// The plan is an STNU that is not dynamically controllable (E1001).
     NotControllable(Diagnostic),
@@ -87,8 +88,9 @@ fn own_resource_token(plan: &Plan) -> Option<Diagnostic> {
 impl StnuController {
     /// The dispatcher of `dispatchable` (weights in time units), whose points are
     /// named `names` as the plan's temporal network names them (`Z`, `end of TOKEN`,
-    /// ...), and whether each token's end is the controller's (nature's are the ends
-    /// of the contingent links). E1013 when the points are not the plan's.
+    /// ...), and whether each token's end is the controller's (of the tokens of the
+    /// executive's model, [`super::model_plan`]; nature's are the ends of the
+    /// contingent links). E1013 when the points are not the plan's.
     pub fn new(
         plan: &Plan,
         dispatchable: &Dispatchable,
@@ -112,8 +114,8 @@ impl StnuController {
             .help("the controller was written for another plan: solve this one again"));
         }
         let scaled = scale(dispatchable, ticks_per_unit);
-        let n = plan.tokens().count();
-        let point_of_token: Vec<Point> = (0..n).map(|g| stn.end(g)).collect();
+        let point_of_token = model_points(plan, &stn);
+        let n = point_of_token.len();
         let mut token_of_point = vec![None; scaled.points];
         for (g, &p) in point_of_token.iter().enumerate() {
             if let Some(slot) = token_of_point.get_mut(p) {
@@ -136,6 +138,28 @@ impl StnuController {
         };
         Ok((ctl, controllable))
     }
+}
+
+/// The point of the plan's temporal network `stn` that ends each token of the
+/// executive's model of `plan` ([`super::model_plan`]): a token's end, and for an
+/// unallocated interval the model makes a token, the free start of the token after it.
+fn model_points(plan: &Plan, stn: &Stn) -> Vec<Point> {
+    let model = super::model_plan(plan);
+    let mut out = Vec::new();
+    for (tl, t) in model.timelines.iter().enumerate() {
+        let own = &plan.timelines[tl].tokens;
+        let mut k = 0;
+        for tok in &t.tokens {
+            let g = plan.token_index(tl, k);
+            if own.get(k).is_some_and(|o| o.id == tok.id) {
+                out.push(stn.end(g));
+                k += 1;
+            } else {
+                out.push(stn.start(g));
+            }
+        }
+    }
+    out
 }
 
 /// The network with every weight in ticks.

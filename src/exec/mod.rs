@@ -205,22 +205,35 @@ fn locate(plan: &Plan, g: TokenId) -> (usize, usize) {
 }
 
 /// The model of `plan` over `domain` whose token ends are the controller's where
-/// `controllable` says (as a controller has them): nature's tokens get their
-/// value's duration in the domain as contingent bounds. A plan with resources is
-/// taken with its resource relations moved onto the state variables' tokens its
-/// resource tokens equal (`plan::project_resources`; the STNU dispatcher's reading, the
-/// zones' controller takes the plan as the automata do: [`zone_controller`]).
+/// `controllable` says (as a controller has them, for the tokens of [`model_plan`]):
+/// nature's tokens get their value's duration in the domain as contingent bounds.
+/// (The STNU dispatcher's reading; the zones' controller takes the plan as the automata
+/// do: [`zone_controller`].)
 pub fn plan_model(
     plan: &Plan,
     domain: Option<&crate::ir::Domain>,
     controllable: &[bool],
     ticks_per_unit: i64,
 ) -> PlanModel {
+    model_of(&model_plan(plan), domain, controllable, ticks_per_unit)
+}
+
+/// The plan as [`plan_model`] takes it: a plan with resources with its resource
+/// relations moved onto the state variables' tokens its resource tokens equal
+/// (`plan::project_resources`), and every unallocated interval a token of its own
+/// (`ta::lower::joined_plan`): the executive and the world know only token ends, and a
+/// token starts where the one before it ends.
+pub fn model_plan(plan: &Plan) -> std::borrow::Cow<'_, Plan> {
+    use std::borrow::Cow;
     let projected = match plan.resources.is_empty() {
         true => None,
         false => crate::plan::project_resources(plan),
     };
-    model_of(projected.as_ref().unwrap_or(plan), domain, controllable, ticks_per_unit)
+    let plan = projected.map_or(Cow::Borrowed(plan), Cow::Owned);
+    match crate::ta::lower::joined_plan(&plan) {
+        Some(joined) => Cow::Owned(joined),
+        None => plan,
+    }
 }
 
 fn model_of(
@@ -239,9 +252,10 @@ fn model_of(
 
 /// The zone controller of `strategy` (a checked strategy of `query` on `net`, the
 /// network lowered from `plan` over `domain`) and the plan's model, with
-/// `ticks_per_unit` ticks per time unit. A plan with resources is modelled as the
-/// automata take it (`ta::lower::automata_plan`): its resource tokens are tokens of
-/// state variables (a twin's or their own timeline's, after an unallocated interval).
+/// `ticks_per_unit` ticks per time unit. The plan is modelled as the automata take it
+/// (`ta::lower::automata_plan`): its resource tokens are tokens of state variables (a
+/// twin's or their own timeline's, after an unallocated interval), and its unallocated
+/// intervals are tokens (`ta::lower::joined_plan`).
 pub fn zone_controller<'n>(
     net: &'n crate::ta::Network,
     query: &crate::ta::Query,
@@ -252,7 +266,7 @@ pub fn zone_controller<'n>(
 ) -> Result<(PlanModel, zone::ZoneController<'n>), Diagnostic> {
     let folded = match (plan.resources.is_empty(), domain) {
         (false, Some(d)) => Some(crate::ta::lower::automata_plan(d, plan)),
-        _ => None,
+        _ => crate::ta::lower::joined_plan(plan).map(|p| (p, None)),
     };
     let (plan, domain) = match &folded {
         Some((p, d)) => (p, d.as_ref().or(domain)),
@@ -260,10 +274,7 @@ pub fn zone_controller<'n>(
     };
     let edges = zone::token_edges(net, plan)?;
     let controllable = zone::controllable_tokens(net, &edges, plan.tokens().count());
-    let model = match folded {
-        Some(_) => model_of(plan, domain, &controllable, ticks_per_unit),
-        None => plan_model(plan, domain, &controllable, ticks_per_unit),
-    };
+    let model = model_of(plan, domain, &controllable, ticks_per_unit);
     let ctl = zone::ZoneController::new(net, query, strategy, edges, ticks_per_unit)?;
     Ok((model, ctl))
 }

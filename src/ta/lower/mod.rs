@@ -47,13 +47,8 @@ pub fn lower(
         Ok(None) => (domain, plan, Vec::new()),
         Err(d) => return (None, vec![d]),
     };
-    let gapped;
-    let plan = if plan.tokens().all(|(_, t)| t.joined) {
-        plan
-    } else {
-        gapped = gaps::explicit_gaps(plan);
-        &gapped
-    };
+    let gapped = joined_plan(plan);
+    let plan = gapped.as_ref().unwrap_or(plan);
     match (opts.encoding, domain) {
         (Encoding::Paper, Some(d)) => paper::lower_observed(d, plan, opts, counters),
         (Encoding::Paper, None) => paper::lower_alone(plan, opts),
@@ -67,9 +62,13 @@ pub fn lower(
 /// domain when a resource token needed a state variable of its own.
 pub fn automata_plan(domain: &Domain, plan: &Plan) -> (Plan, Option<Domain>) {
     let f = resource_tokens::fold(domain, plan);
-    let joined = f.plan.tokens().all(|(_, t)| t.joined);
-    let plan = if joined { f.plan } else { gaps::explicit_gaps(&f.plan) };
-    (plan, f.domain)
+    (joined_plan(&f.plan).unwrap_or(f.plan), f.domain)
+}
+
+/// The plan with its unallocated intervals made tokens (as both encodings take it), so
+/// that every token is joined to the one before it; `None` when every token is.
+pub fn joined_plan(plan: &Plan) -> Option<Plan> {
+    (!plan.tokens().all(|(_, t)| t.joined)).then(|| gaps::explicit_gaps(plan))
 }
 
 fn refused(name: &str, why: &str, help: &str) -> Diagnostic {
