@@ -258,6 +258,21 @@ fn constructs_outside_the_subset_are_refused_where_they_are() {
     }
 }
 
+/// A diagnostic on a query of a `.q` file quotes the query, not the model's text at
+/// the same offsets.
+#[test]
+fn a_query_files_diagnostic_quotes_the_query_file() {
+    let model = "int[0,1] n;\nprocess P() { state a; init a; }\nsystem P;";
+    let q = "E<> P.a.b == 1";
+    let mut sm = SourceMap::new();
+    let f = sm.add("m.xta", model);
+    let qf = sm.add("m.q", q);
+    let Err(err) = uppaal::read_xta(f, "m", model, Some((qf, q))) else { panic!("read") };
+    assert_eq!(err.code, "E0819", "{err:#?}");
+    assert!(err.message.contains("`P.a.b`"), "{}", err.message);
+    assert_eq!(err.primary_span().unwrap().file, qf);
+}
+
 #[test]
 fn an_index_that_may_leave_its_array_is_checked_or_warned_about() {
     // In an assignment (and a guard) it is checked on the state: the label runs there.
@@ -995,6 +1010,24 @@ const LANGUAGE: &[(&str, &str, &str, &str)] = &[
         "struct: a call's struct compared in a function run on the state",
         "typedef struct { int[0,9] id; bool busy; } job_t;\njob_t a = {3, true}, b;\njob_t mk() { return a; }\nbool eq() { return mk() == b; }\nbool ne() { return b != mk(); }\nprocess P() { state s, c, d; init s; trans s -> c { guard ne() && !eq(); assign b = a; }, c -> d { guard eq() && !ne(); }; }\nsystem P;",
         "E<> P.d && b == a",
+        "sat",
+    ),
+    (
+        "a location as a boolean in a query (`==`, `!=`)",
+        "int[0,1] n;\nprocess P(const int[0,1] i) { state off, on; init off; trans off -> on { guard n == i; assign n = 1 - n; }; }\nQ0 = P(0); Q1 = P(1);\nsystem Q0, Q1;",
+        "E<> Q0.on == Q1.on && Q0.on && Q1.on != false",
+        "sat",
+    ),
+    (
+        "a location as a boolean in a query: never both",
+        "int[0,1] n;\nprocess P(const int[0,1] i) { state off, on; init off; trans off -> on { guard n == i; assign n = 1 - n; }; }\nQ0 = P(0); Q1 = P(1);\nsystem Q0, Q1;",
+        "E<> Q0.off == Q1.on && Q1.on",
+        "unsat",
+    ),
+    (
+        "struct: a field of a call's struct in a function run on the state",
+        "typedef struct { int[0,9] id; bool busy; } job_t;\nint[0,9] n = 2; int[0,9] m;\njob_t mk(int[0,9] i) { job_t r = {0, true}; r.id = i; return r; }\nint[0,9] idof() { int[0,9] k = 0; while (k < n) k++; return mk(k + 1).id; }\nprocess P() { state s, c; init s; trans s -> c { guard mk(n).busy; assign m = idof(); }; }\nsystem P;",
+        "E<> P.c && m == 3",
         "sat",
     ),
     (

@@ -51,7 +51,7 @@ pub fn read(
     if let Some((qf, qt)) = queries {
         model.queries = xta::read_queries(qf, qt)?;
     }
-    let mut out = elab::elaborate(file, name, text, &model)?;
+    let mut out = elab::elaborate(file, name, text, queries, &model)?;
     // The note only when the file says something else (`tgac build --emit xml,q`
     // writes the same queries in both).
     let same = |texts: &Vec<String>| texts.iter().eq(model.queries.iter().map(|q| &q.text));
@@ -78,7 +78,7 @@ pub fn read_xta(
     if let Some((qf, qt)) = queries {
         model.queries = xta::read_queries(qf, qt)?;
     }
-    elab::elaborate(file, name, text, &model)
+    elab::elaborate(file, name, text, queries, &model)
 }
 
 /// True when `text` looks like UPPAAL XML (an `<nta>` document).

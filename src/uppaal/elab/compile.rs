@@ -417,41 +417,65 @@ impl<'a> Comp<'a> {
                 let index = self.term(i)?;
                 self.index(base, index, *sp)
             }
-            E::Field(a, f, sp) => match self.access(a)? {
-                Val::Fields(fs) => {
-                    fs.into_iter().find(|(n, _)| n == f).map(|(_, v)| v).ok_or_else(|| {
-                        self.err(
-                            "E0810",
-                            *sp,
-                            format!("the struct has no field `{f}`"),
-                            "no such field",
-                        )
-                    })
-                }
-                Val::Data(pl, t @ Ty::Struct(_)) => {
-                    let Ty::Struct(fs) = &t else { unreachable!() };
-                    let mut offset = 0;
-                    for (n, ft) in fs {
-                        if n == f {
-                            return Ok(Val::Data(elem(&pl, offset, t.size()), ft.clone()));
-                        }
-                        offset += ft.size();
-                    }
-                    Err(self.err(
-                        "E0810",
-                        *sp,
-                        format!("the struct has no field `{f}`"),
-                        "no such field",
-                    ))
-                }
-                _ => Err(self.err(
-                    "E0811",
-                    *sp,
-                    format!("`.{f}` of something that is not a struct"),
-                    "not a struct",
-                )),
-            },
+            E::Field(a, f, sp) => {
+                let base = self.access(a)?;
+                self.field(base, f, *sp)
+            }
             _ => Err(self.err("E0811", e.span(), "expected a variable", "not assignable")),
+        }
+    }
+
+    /// A field, an element, ... of the struct a call returns (`mk(1).id`): the terms
+    /// that make the call and what the access stands for; `None` for an access that
+    /// names no call.
+    fn of_call(&mut self, e: &E) -> R<Option<(Vec<Term>, Val)>> {
+        Ok(match e {
+            E::Call(..) => self.whole(e)?.map(|(pre, pl, t)| (pre, Val::Data(pl, t))),
+            E::Field(a, f, sp) => match self.of_call(a)? {
+                Some((pre, base)) => Some((pre, self.field(base, f, *sp)?)),
+                None => None,
+            },
+            E::Index(a, i, sp) => match self.of_call(a)? {
+                Some((pre, base)) => {
+                    let index = self.term(i)?;
+                    Some((pre, self.index(base, index, *sp)?))
+                }
+                None => None,
+            },
+            _ => None,
+        })
+    }
+
+    /// The field `f` of the struct `base`.
+    fn field(&mut self, base: Val, f: &str, sp: Sp) -> R<Val> {
+        match base {
+            Val::Fields(fs) => {
+                fs.into_iter().find(|(n, _)| n == f).map(|(_, v)| v).ok_or_else(|| {
+                    self.err("E0810", sp, format!("the struct has no field `{f}`"), "no such field")
+                })
+            }
+            Val::Data(pl, t @ Ty::Struct(_)) => {
+                let Ty::Struct(fs) = &t else { unreachable!() };
+                let mut offset = 0;
+                for (n, ft) in fs {
+                    if n == f {
+                        return Ok(Val::Data(elem(&pl, offset, t.size()), ft.clone()));
+                    }
+                    offset += ft.size();
+                }
+                Err(self.err(
+                    "E0810",
+                    sp,
+                    format!("the struct has no field `{f}`"),
+                    "no such field",
+                ))
+            }
+            _ => Err(self.err(
+                "E0811",
+                sp,
+                format!("`.{f}` of something that is not a struct"),
+                "not a struct",
+            )),
         }
     }
 
@@ -551,14 +575,17 @@ impl<'a> Comp<'a> {
         Ok(match e {
             E::Int(k, _) => Term::Int(*k),
             E::Bool(b, _) => Term::Int(*b as i64),
-            E::Name(..) | E::Index(..) => {
-                let v = self.access(e)?;
-                self.read(v, e.span())?
-            }
-            E::Field(..) => {
-                let v = self.access(e)?;
-                self.read(v, e.span())?
-            }
+            E::Name(..) | E::Index(..) | E::Field(..) => match self.of_call(e)? {
+                // `mk(1).id`: the call, then the field of the struct it returned
+                Some((mut pre, v)) => {
+                    pre.push(self.read(v, e.span())?);
+                    Term::Seq(pre)
+                }
+                None => {
+                    let v = self.access(e)?;
+                    self.read(v, e.span())?
+                }
+            },
             E::Rate(_, sp) => {
                 return Err(self.err("E0803", *sp, "a clock rate `x'` in a function", "rate"));
             }

@@ -37,7 +37,15 @@ pub struct Elaborated {
     pub warnings: Vec<Diagnostic>,
 }
 
-pub fn elaborate(file: FileId, name: &str, text: &str, m: &Model) -> R<Elaborated> {
+/// Elaborates the model `m` read from `text` (file `file`), whose queries come from
+/// the model or from the query file `query_file` (its id and text).
+pub fn elaborate(
+    file: FileId,
+    name: &str,
+    text: &str,
+    query_file: Option<(FileId, &str)>,
+    m: &Model,
+) -> R<Elaborated> {
     scalars::check(file, m)?;
     let mut el = Elab {
         file,
@@ -64,8 +72,11 @@ pub fn elaborate(file: FileId, name: &str, text: &str, m: &Model) -> R<Elaborate
     el.net.functions = el.functions.take();
     let mut queries = Vec::new();
     for q in &m.queries {
-        // Diagnostics of a query point into its own file.
-        el.file = q.file;
+        // Diagnostics of a query point into its own file, and quote it.
+        if el.file != q.file {
+            let own = query_file.filter(|(f, _)| *f == q.file).map_or(text, |(_, t)| t);
+            (el.file, el.text) = (q.file, own.to_string());
+        }
         let mut lq = el.query(q, &global)?;
         if let (None, Some((s, sp))) = (&lq.refused, &q.query.under) {
             lq = el.under(lq, s, *sp, &queries);

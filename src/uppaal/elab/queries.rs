@@ -255,6 +255,16 @@ impl Elab {
                 self.prop(b, global, binds)?,
             ]),
             E::Unary(UnOp::Not, a, _) => Prop::Not(Box::new(self.prop(a, global, binds)?)),
+            // a location is a boolean: `P.on == Q.on`, `P.on != true`
+            E::Binary(op @ (A::Eq | A::Ne), a, b, _)
+                if self.is_location(a, global, binds) || self.is_location(b, global, binds) =>
+            {
+                let (x, y) = (self.prop(a, global, binds)?, self.prop(b, global, binds)?);
+                let not = |p: &Prop| Prop::Not(Box::new(p.clone()));
+                let both = Prop::And(vec![x.clone(), y.clone()]);
+                let same = Prop::Or(vec![both, Prop::And(vec![not(&x), not(&y)])]);
+                if *op == A::Eq { same } else { Prop::Not(Box::new(same)) }
+            }
             E::Quant(q @ (ast::Quant::Forall | ast::Quant::Exists), n, ty, body, sp) => {
                 let scope = Scope { map: HashMap::new(), parent: Some(global.clone()) };
                 let (lo, hi) = self.range_of(ty, &scope)?.ok_or_else(|| {
@@ -296,6 +306,14 @@ impl Elab {
             }
             _ => self.data_prop(e, global, binds)?,
         })
+    }
+
+    /// True when `e` is `P.l` for a location `l` of a process `P`.
+    fn is_location(&self, e: &E, global: &Rc<Frame>, binds: &[(String, i64)]) -> bool {
+        let E::Field(p, l, _) = e else { return false };
+        let Ok(proc) = self.process_name(p, global, binds) else { return false };
+        let a = self.net.find_automaton(&proc);
+        a.is_some_and(|a| self.net.automata[a].find_location(l).is_some())
     }
 
     /// True when `e` is syntactically a boolean state formula (a location test, a
