@@ -636,7 +636,8 @@ fn state_limit_gives_unknown() {
 }
 
 /// A wrong strategy (wait everywhere, where the goal needs a move) fails the
-/// closed-loop check with E0606 instead of being written.
+/// closed-loop check with E0606 instead of being written; the check stops at the
+/// solve's time limit and at its cancel flag.
 #[test]
 fn wrong_strategy_fails_the_check() {
     use tgac::solver::game::{self, Outcome};
@@ -655,6 +656,11 @@ fn wrong_strategy_fails_the_check() {
     let no_time = Options { timeout: Some(std::time::Duration::ZERO), ..Options::default() };
     let stopped = check_strategy(&solved.game, &good, Budget::left(&no_time, Default::default()));
     assert!(matches!(stopped, Err(Stopped::Limit(game::Limit::Timeout(_)))));
+    // and a cancelled solve (the language server's flag) stops its check too
+    let flag = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(true));
+    let cancelled = Options { cancel: Some(flag), ..Options::default() };
+    let stopped = check_strategy(&solved.game, &good, Budget::left(&cancelled, Default::default()));
+    assert!(matches!(stopped, Err(Stopped::Limit(game::Limit::Cancelled))));
     let zone = tgac::solver::zone::Federation::universe(net.clocks.len() + 1);
     let disc = solved.game.ds[0].disc.clone();
     let wrong = Strategy {

@@ -15,7 +15,8 @@
 //!   or a time-lock against the strategy; the initial state must not be in `L`.
 //!
 //! The check runs within what is left of the solve's limits ([`Budget`]): time and
-//! memory, checked between states of the loop and steps of the fixpoint.
+//! memory, and the solve's cancel flag (the language server's), checked between states
+//! of the loop and steps of the fixpoint.
 
 use super::game::{Game, Limit, Objective, Options, Reacher, forcing, memory_kib};
 use super::order::StateGraph;
@@ -24,22 +25,26 @@ use super::strategy::{Action, Strategy};
 use super::zone::{Dbm, Federation};
 use crate::diagnostic::Diagnostic;
 use std::collections::HashMap;
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::{Duration, Instant};
 
 /// The limits a closed-loop check runs within: what a solve's `--timeout` and
-/// `--max-memory` leave (the states limit is the solver's, not the loop's).
-#[derive(Clone, Copy, Debug)]
+/// `--max-memory` leave (the states limit is the solver's, not the loop's), and the
+/// solve's cancel flag.
+#[derive(Clone, Debug)]
 pub struct Budget {
     /// When the solve started (a timeout is reported from there).
     started: Instant,
     timeout: Option<Duration>,
     max_memory: Option<u64>,
+    cancel: Option<Arc<AtomicBool>>,
 }
 
 impl Budget {
     /// No limit.
     pub fn unlimited() -> Budget {
-        Budget { started: Instant::now(), timeout: None, max_memory: None }
+        Budget { started: Instant::now(), timeout: None, max_memory: None, cancel: None }
     }
 
     /// The limits of `opts` for a solve that has already run for `spent`.
@@ -49,11 +54,15 @@ impl Budget {
             started: now.checked_sub(spent).unwrap_or(now),
             timeout: opts.timeout,
             max_memory: opts.max_memory,
+            cancel: opts.cancel.clone(),
         }
     }
 
     /// The limit reached, if any (memory is read every 1,024 ticks).
     fn reached(&self, tick: u64) -> Option<Limit> {
+        if self.cancel.as_ref().is_some_and(|c| c.load(Ordering::Relaxed)) {
+            return Some(Limit::Cancelled);
+        }
         if let Some(t) = self.timeout
             && self.started.elapsed() > t
         {
