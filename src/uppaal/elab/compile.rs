@@ -8,7 +8,8 @@
 //! with strides, so the solver's state stays a vector of integers.
 
 use super::declarations::{INT_MAX, INT_MIN};
-use super::layout::{Ty, Val, bin, binop, dims_of, elem, fold_int, from_place};
+use super::fold::binop;
+use super::layout::{Ty, Val, bin, dims_of, elem, fold_int, from_place};
 use super::types::{Elab, Frame, R, Sym};
 use crate::ta::BinOp;
 use crate::ta::program::{self as p, Arg, ClockPlace, FuncId, Param, Place, Slot, Term};

@@ -16,38 +16,39 @@ pub(super) fn flip(r: Rel) -> Rel {
 
 /// The tgac expression of a binary operator.
 pub(super) fn binary(op: A, x: Expr, y: Expr) -> Expr {
-    let b = Expr::bin;
+    let cond = |c, a, b| Expr::Cond(Box::new(c), Box::new(a), Box::new(b));
     match op {
-        A::Add => b(BinOp::Add, x, y),
-        A::Sub => b(BinOp::Sub, x, y),
-        A::Mul => b(BinOp::Mul, x, y),
-        A::Div => b(BinOp::Div, x, y),
-        A::Mod => b(BinOp::Mod, x, y),
-        A::And => b(BinOp::And, x, y),
-        A::Or => b(BinOp::Or, x, y),
-        A::Imply => b(BinOp::Or, Expr::Not(Box::new(x)), y),
-        A::Lt => b(BinOp::Lt, x, y),
-        A::Le => b(BinOp::Le, x, y),
-        A::Eq => b(BinOp::Eq, x, y),
-        A::Ne => b(BinOp::Ne, x, y),
-        A::Ge => b(BinOp::Ge, x, y),
-        A::Gt => b(BinOp::Gt, x, y),
-        A::Min => Expr::Cond(
-            Box::new(Expr::bin(BinOp::Le, x.clone(), y.clone())),
-            Box::new(x),
-            Box::new(y),
-        ),
-        A::Max => Expr::Cond(
-            Box::new(Expr::bin(BinOp::Ge, x.clone(), y.clone())),
-            Box::new(x),
-            Box::new(y),
-        ),
-        A::BitAnd => b(BinOp::BitAnd, x, y),
-        A::BitOr => b(BinOp::BitOr, x, y),
-        A::BitXor => b(BinOp::BitXor, x, y),
-        A::Shl => b(BinOp::Shl, x, y),
-        A::Shr => b(BinOp::Shr, x, y),
+        A::Imply => Expr::bin(BinOp::Or, Expr::Not(Box::new(x)), y),
+        A::Min => cond(Expr::bin(BinOp::Le, x.clone(), y.clone()), x, y),
+        A::Max => cond(Expr::bin(BinOp::Ge, x.clone(), y.clone()), x, y),
+        op => Expr::bin(binop(op).expect("imply, <? and >? are above"), x, y),
     }
+}
+
+/// The operator of a binary expression or a compound assignment (`None` for `<?`,
+/// `>?` and `imply`, which are compiled apart and are no compound assignments).
+pub(super) fn binop(op: A) -> Option<BinOp> {
+    Some(match op {
+        A::Add => BinOp::Add,
+        A::Sub => BinOp::Sub,
+        A::Mul => BinOp::Mul,
+        A::Div => BinOp::Div,
+        A::Mod => BinOp::Mod,
+        A::And => BinOp::And,
+        A::Or => BinOp::Or,
+        A::Lt => BinOp::Lt,
+        A::Le => BinOp::Le,
+        A::Eq => BinOp::Eq,
+        A::Ne => BinOp::Ne,
+        A::Ge => BinOp::Ge,
+        A::Gt => BinOp::Gt,
+        A::BitAnd => BinOp::BitAnd,
+        A::BitOr => BinOp::BitOr,
+        A::BitXor => BinOp::BitXor,
+        A::Shl => BinOp::Shl,
+        A::Shr => BinOp::Shr,
+        A::Imply | A::Min | A::Max => return None,
+    })
 }
 
 /// Constant folding: a subexpression without variables is evaluated; `c ? a : b`,

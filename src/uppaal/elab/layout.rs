@@ -6,7 +6,7 @@
 use super::types::{Elab, Frame, Place as EPlace, R, Shape};
 use crate::ta::program::{ClockPlace, FuncId, Place, Term};
 use crate::ta::{BinOp, Expr, VarKind};
-use crate::uppaal::ast::{BinOp as A, Func, Sp};
+use crate::uppaal::ast::{Func, Sp};
 use std::rc::Rc;
 
 /// The shape of data: a scalar with its range, an array of `n` elements, or a
@@ -219,30 +219,4 @@ pub(super) fn same_layout(a: &Ty, b: &Ty) -> bool {
         }
         _ => false,
     }
-}
-
-/// The operator of a binary expression or a compound assignment (`None` for `<?`,
-/// `>?` and `imply`, which are compiled apart and are no compound assignments).
-pub(super) fn binop(op: A) -> Option<BinOp> {
-    Some(match op {
-        A::Add => BinOp::Add,
-        A::Sub => BinOp::Sub,
-        A::Mul => BinOp::Mul,
-        A::Div => BinOp::Div,
-        A::Mod => BinOp::Mod,
-        A::And => BinOp::And,
-        A::Or => BinOp::Or,
-        A::Lt => BinOp::Lt,
-        A::Le => BinOp::Le,
-        A::Eq => BinOp::Eq,
-        A::Ne => BinOp::Ne,
-        A::Ge => BinOp::Ge,
-        A::Gt => BinOp::Gt,
-        A::BitAnd => BinOp::BitAnd,
-        A::BitOr => BinOp::BitOr,
-        A::BitXor => BinOp::BitXor,
-        A::Shl => BinOp::Shl,
-        A::Shr => BinOp::Shr,
-        A::Imply | A::Min | A::Max => return None,
-    })
 }
