@@ -7,6 +7,8 @@
 //!   gets its diagnostics and exit 1, and each resource limit of `solve` ends it
 //!   with its code, the partial statistics and exit 3.
 
+mod support;
+
 use std::path::{Path, PathBuf};
 use std::process::Command;
 use tgac::fuzzing::{GRAPHICAL_DIAGNOSTICS, Target, run, run_files};
@@ -181,11 +183,8 @@ fn uppaal_and_stnu_seeds_replay_without_panics() {
 /// The PLATINUm corpus as seeds of the ddl, pdl and platinum targets.
 #[test]
 fn corpus_seeds_replay_without_panics() {
-    let Ok(corpus) = std::env::var("TGAC_CORPUS") else {
-        println!("skipped: TGAC_CORPUS is not set");
-        return;
-    };
-    let p = Path::new(&corpus).join("platinum");
+    let Some(corpus) = support::corpus("the corpus seeds") else { return };
+    let p = corpus.join("platinum");
     let dirs = [
         ("goac/dom", Target::Ddl),
         ("goac/prob", Target::Pdl),

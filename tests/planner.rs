@@ -257,11 +257,10 @@ fn platinum_plans_with_derived_resources_decide_as_their_unit_plans() {
 /// between channels that the planner posted, the derived profile is overloaded (E0332).
 #[test]
 fn gecko_plans_in_platinum_text_derive_their_requirements() {
-    let Some(corpus) = std::env::var_os("TGAC_CORPUS") else {
-        eprintln!("skipped: TGAC_CORPUS is unset (the shared corpus holds PLATINUm's families)");
+    let Some(corpus) = support::corpus("PLATINUm's families") else {
         return;
     };
-    let families = Path::new(&corpus).join("platinum/families");
+    let families = corpus.join("platinum/families");
     // (folder, problem, whether the planner orders channels apart)
     let cases = [
         ("gecko/domains/aixia15/full_concurrency", "GECKO_g1.pdl", false),
