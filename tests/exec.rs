@@ -5,6 +5,7 @@
 //! should be.
 
 mod builders;
+mod support;
 
 use tgac::diagnostic::Diagnostic;
 use tgac::exec::simulate::{self, NatureMode, SimOptions};
@@ -452,7 +453,8 @@ fn stnu_dispatcher_as_controller() {
 /// A plan with tokens no MEETS joins to the token before them, their starts bounded by
 /// relations: both controllers run it under every nature, each unallocated interval a
 /// token of the executive's model that the controller ends when the token after it
-/// starts (the dispatcher executes that start; the zones end the gap's edge).
+/// starts (the dispatcher executes that start; the zones end the gap's edge); with
+/// `TGAC_CORPUS`, two of PLATINUm's grid plans alike.
 #[test]
 fn unjoined_tokens_start_when_their_gap_ends() {
     let (ddl, plan) = ("examples/stnu/stnu.ddl", "tests/lower/unjoined.plan");
@@ -488,6 +490,27 @@ fn unjoined_tokens_start_when_their_gap_ends() {
                 assert!(at("gap_5") - at("1") <= 3.0, "{what}: {run}");
             }
         }
+    }
+    // PLATINUm's grid plans start the observation's token, and with two pictures the
+    // first picture, when the relations say: the dispatcher runs them as the zones do
+    let Some(corpus) = support::corpus("the grid plans") else { return };
+    let p = corpus.join("platinum");
+    let cells = [("1_0flex", "goac_1p_1w_0f"), ("2_0flex", "goac_2p_1w_0f")];
+    for (domain, plan) in cells {
+        let ddl = p.join(format!("goac/dom/GOAC-Domain-PM3-controll{domain}.ddl"));
+        let plan = p.join(format!("plans/grid/{plan}.plan"));
+        let said: Vec<String> = ["zones", "stnu"]
+            .into_iter()
+            .map(|controller| {
+                let (ddl, plan) = (ddl.to_str().unwrap(), plan.to_str().unwrap());
+                let out = tgac(&["simulate", ddl, plan, "--controller", controller, "--runs", "3"]);
+                let err = String::from_utf8_lossy(&out.stderr);
+                assert!(out.status.success(), "{plan} ({controller}): {err}");
+                String::from_utf8_lossy(&out.stdout).lines().last().unwrap().to_string()
+            })
+            .collect();
+        assert!(said[0].contains("every constraint met"), "{}", said[0]);
+        assert_eq!(said[0], said[1], "{}", plan.display());
     }
 }
 
