@@ -8,7 +8,8 @@
 //! with strides, so the solver's state stays a vector of integers.
 
 use super::declarations::{INT_MAX, INT_MIN};
-use super::layout::{Ty, Val, bin, binop, dims_of, elem, fold_int, from_place};
+use super::fold::binop;
+use super::layout::{Ty, Val, bin, dims_of, elem, fold_int, from_place};
 use super::types::{Elab, Frame, R, Sym};
 use crate::ta::BinOp;
 use crate::ta::program::{self as p, Arg, ClockPlace, FuncId, Param, Place, Slot, Term};
@@ -417,41 +418,65 @@ impl<'a> Comp<'a> {
                 let index = self.term(i)?;
                 self.index(base, index, *sp)
             }
-            E::Field(a, f, sp) => match self.access(a)? {
-                Val::Fields(fs) => {
-                    fs.into_iter().find(|(n, _)| n == f).map(|(_, v)| v).ok_or_else(|| {
-                        self.err(
-                            "E0810",
-                            *sp,
-                            format!("the struct has no field `{f}`"),
-                            "no such field",
-                        )
-                    })
-                }
-                Val::Data(pl, t @ Ty::Struct(_)) => {
-                    let Ty::Struct(fs) = &t else { unreachable!() };
-                    let mut offset = 0;
-                    for (n, ft) in fs {
-                        if n == f {
-                            return Ok(Val::Data(elem(&pl, offset, t.size()), ft.clone()));
-                        }
-                        offset += ft.size();
-                    }
-                    Err(self.err(
-                        "E0810",
-                        *sp,
-                        format!("the struct has no field `{f}`"),
-                        "no such field",
-                    ))
-                }
-                _ => Err(self.err(
-                    "E0811",
-                    *sp,
-                    format!("`.{f}` of something that is not a struct"),
-                    "not a struct",
-                )),
-            },
+            E::Field(a, f, sp) => {
+                let base = self.access(a)?;
+                self.field(base, f, *sp)
+            }
             _ => Err(self.err("E0811", e.span(), "expected a variable", "not assignable")),
+        }
+    }
+
+    /// A field, an element, ... of the struct a call returns (`mk(1).id`): the terms
+    /// that make the call and what the access stands for; `None` for an access that
+    /// names no call.
+    fn of_call(&mut self, e: &E) -> R<Option<(Vec<Term>, Val)>> {
+        Ok(match e {
+            E::Call(..) => self.whole(e)?.map(|(pre, pl, t)| (pre, Val::Data(pl, t))),
+            E::Field(a, f, sp) => match self.of_call(a)? {
+                Some((pre, base)) => Some((pre, self.field(base, f, *sp)?)),
+                None => None,
+            },
+            E::Index(a, i, sp) => match self.of_call(a)? {
+                Some((pre, base)) => {
+                    let index = self.term(i)?;
+                    Some((pre, self.index(base, index, *sp)?))
+                }
+                None => None,
+            },
+            _ => None,
+        })
+    }
+
+    /// The field `f` of the struct `base`.
+    fn field(&mut self, base: Val, f: &str, sp: Sp) -> R<Val> {
+        match base {
+            Val::Fields(fs) => {
+                fs.into_iter().find(|(n, _)| n == f).map(|(_, v)| v).ok_or_else(|| {
+                    self.err("E0810", sp, format!("the struct has no field `{f}`"), "no such field")
+                })
+            }
+            Val::Data(pl, t @ Ty::Struct(_)) => {
+                let Ty::Struct(fs) = &t else { unreachable!() };
+                let mut offset = 0;
+                for (n, ft) in fs {
+                    if n == f {
+                        return Ok(Val::Data(elem(&pl, offset, t.size()), ft.clone()));
+                    }
+                    offset += ft.size();
+                }
+                Err(self.err(
+                    "E0810",
+                    sp,
+                    format!("the struct has no field `{f}`"),
+                    "no such field",
+                ))
+            }
+            _ => Err(self.err(
+                "E0811",
+                sp,
+                format!("`.{f}` of something that is not a struct"),
+                "not a struct",
+            )),
         }
     }
 
@@ -551,14 +576,17 @@ impl<'a> Comp<'a> {
         Ok(match e {
             E::Int(k, _) => Term::Int(*k),
             E::Bool(b, _) => Term::Int(*b as i64),
-            E::Name(..) | E::Index(..) => {
-                let v = self.access(e)?;
-                self.read(v, e.span())?
-            }
-            E::Field(..) => {
-                let v = self.access(e)?;
-                self.read(v, e.span())?
-            }
+            E::Name(..) | E::Index(..) | E::Field(..) => match self.of_call(e)? {
+                // `mk(1).id`: the call, then the field of the struct it returned
+                Some((mut pre, v)) => {
+                    pre.push(self.read(v, e.span())?);
+                    Term::Seq(pre)
+                }
+                None => {
+                    let v = self.access(e)?;
+                    self.read(v, e.span())?
+                }
+            },
             E::Rate(_, sp) => {
                 return Err(self.err("E0803", *sp, "a clock rate `x'` in a function", "rate"));
             }
@@ -572,29 +600,15 @@ impl<'a> Comp<'a> {
                     UnOp::BitNot => bin(BinOp::Sub, Term::Neg(a), Term::Int(1)),
                 }
             }
-            E::Binary(op @ (A::Eq | A::Ne), a, b, sp)
-                if matches!(self.whole(a), Ok(Some(_))) || matches!(self.whole(b), Ok(Some(_))) =>
-            {
-                match (self.whole(a)?, self.whole(b)?) {
-                    (Some(x), Some(y)) => self.compare(x, y, *op == A::Eq, *sp)?,
-                    _ => {
-                        return Err(self.err(
-                            "E0811",
-                            *sp,
-                            "a struct (or an array) compared with a value of another type",
-                            "different types",
-                        ));
-                    }
+            E::Binary(op @ (A::Eq | A::Ne), a, b, sp) => match (self.whole(a), self.whole(b)) {
+                (Ok(Some(x)), Ok(Some(y))) => self.compare(x, y, *op == A::Eq, *sp)?,
+                (Ok(Some(_)), other) | (other, Ok(Some(_))) => {
+                    other?;
+                    return Err(self.el.mixed_comparison(*sp));
                 }
-            }
-            E::Binary(op, a, b, _) => {
-                let (x, y) = (self.term(a)?, self.term(b)?);
-                match op {
-                    A::Imply => bin(BinOp::Or, Term::Not(Box::new(x)), y),
-                    A::Min | A::Max => Term::MinMax(*op == A::Max, Box::new(x), Box::new(y)),
-                    op => bin(binop(*op).expect("imply, <? and >? are above"), x, y),
-                }
-            }
+                _ => self.binary(*op, a, b)?,
+            },
+            E::Binary(op, a, b, _) => self.binary(*op, a, b)?,
             E::Cond(c, a, b, _) => Term::Cond(
                 Box::new(self.term(c)?),
                 Box::new(self.term(a)?),
@@ -654,14 +668,19 @@ impl<'a> Comp<'a> {
         })
     }
 
+    /// `a op b` of scalars.
+    fn binary(&mut self, op: A, a: &E, b: &E) -> R<Term> {
+        let (x, y) = (self.term(a)?, self.term(b)?);
+        Ok(match op {
+            A::Imply => bin(BinOp::Or, Term::Not(Box::new(x)), y),
+            A::Min | A::Max => Term::MinMax(op == A::Max, Box::new(x), Box::new(y)),
+            op => bin(binop(op).expect("imply, <? and >? are above"), x, y),
+        })
+    }
+
     fn call(&mut self, f: &str, args: &[E], sp: Sp) -> R<Term> {
         if self.record_of_call(f, sp)?.is_some() {
-            return Err(self.err(
-                "E0811",
-                sp,
-                format!("`{f}` returns a struct, used here as a number"),
-                "struct",
-            ));
+            return Err(self.el.struct_as_number(f, sp));
         }
         let (pre, id, out) = self.call_parts(f, args, sp)?;
         let call = Term::Call(id, out);
