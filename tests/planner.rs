@@ -3,7 +3,8 @@
 //! (`// expect: CODE GOAL`: a coded diagnostic naming the goal; `// domain: FILE`
 //! another domain of `tests/planner/`); the rover example
 //! problem is planned, checked and read back in both plan syntaxes; a problem whose first
-//! line is `// plans: TOKEN; ...` must plan, its plan hold those tokens and read back as an
+//! line is `// plans: TOKEN; ...` must plan (within N partial plans, with a line `// max-nodes:
+//! N`), its plan hold those tokens and read back as an
 //! STNU that the STNU path solves (the zone solver, with a line `// solve: auto`); `--timeout`
 //! ends cleanly with E0613.
 
@@ -82,8 +83,12 @@ fn problems_that_plan_give_the_tokens_they_expect() {
             .find_map(|l| l.strip_prefix("// domain: "))
             .map_or_else(domain, |d| dir.join(d).display().to_string());
         let out = tmp(&format!("{}.plan", path.file_stem().unwrap().to_string_lossy()));
-        let (rc, _, err) =
-            tgac(&["plan", &dom, path.to_str().unwrap(), "-o", out.to_str().unwrap()]);
+        let mut args = vec!["plan", &dom, path.to_str().unwrap(), "-o", out.to_str().unwrap()];
+        // `// max-nodes: N`: it must plan within N partial plans (the search's heuristics)
+        if let Some(n) = text.lines().find_map(|l| l.strip_prefix("// max-nodes: ")) {
+            args.extend(["--max-nodes", n]);
+        }
+        let (rc, _, err) = tgac(&args);
         assert_eq!(rc, 0, "{}: {err}", path.display());
         let plan = std::fs::read_to_string(&out).unwrap();
         for token in expect.split("; ") {

@@ -4,7 +4,9 @@
 //! token variable; a token it made that has one place on its timeline is placed
 //! first), a token not yet on its timeline (scheduling: unify a goal with a token, or
 //! insert the token at a free place; done as soon as a token is made, so that the
-//! network knows its place before other choices), then, earliest first, the open head
+//! network knows its place before other choices), then forced content (`forced`: the
+//! synchronization of a token a forcing gap made, and the forcing gaps), then, earliest
+//! first, the open head
 //! of a timeline (at time 0), a token whose synchronization is pending (choose a body)
 //! or a gap between two tokens of a timeline (a direct transition or a path of
 //! transitions), and last the tail of each timeline. Every resolver is applied to a
@@ -12,6 +14,7 @@
 //! The search is a depth-first backtracking over the resolvers, ordered by the
 //! heuristics of `Search::children` in the planner's module.
 
+mod forced;
 mod node;
 mod resolvers;
 mod resources;
@@ -49,6 +52,10 @@ impl Node {
         if let Some(r) = self.resource_flaw() {
             return Some(Flaw::Resource(r));
         }
+        let pending = |t: &Tok| live(&t) && t.placed && !t.synced;
+        if let Some(&t) = self.eager.iter().find(|&&t| pending(&self.toks[t])) {
+            return Some(Flaw::Sync(t));
+        }
         if self.order == FlawOrder::SyncsFirst
             && let Some((i, _)) =
                 self.toks.iter().enumerate().find(|(_, t)| live(t) && t.placed && !t.synced)
@@ -61,6 +68,18 @@ impl Node {
                 *best = Some((time, f));
             }
         };
+        // forcing gaps first, earliest first (`forced`)
+        for (sv, seq) in self.seqs.iter().enumerate() {
+            for i in 0..seq.len().saturating_sub(1) {
+                let (a, b) = (&self.toks[seq[i]], &self.toks[seq[i + 1]]);
+                if !a.meets_next && self.forced.gap[sv][a.value][b.value] {
+                    consider(&mut best, self.stn.bounds(a.end).lb, Flaw::Gap(sv, i));
+                }
+            }
+        }
+        if best.is_some() {
+            return best.map(|(_, f)| f);
+        }
         for (i, t) in self.toks.iter().enumerate() {
             if live(&t) && t.placed && !t.synced {
                 consider(&mut best, self.stn.bounds(t.start).lb, Flaw::Sync(i));

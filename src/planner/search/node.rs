@@ -2,6 +2,7 @@
 //! networks and parameter store, the flaws and resolvers named on it, and the
 //! operations that add tokens, relations, transitions and places to it.
 
+use super::forced::Forced;
 use crate::ir::{Interval, Relation, ResId, ResourceKind, SvId, TokenPoint, UseKind, ValueId};
 use crate::planner::model::{Model, PCons, PTerm, Scope};
 use crate::planner::params::{Conflict, Params, Var};
@@ -55,6 +56,8 @@ pub struct SyncWork {
     pub locals: Vec<Var>,
     /// The token bound to each token variable.
     pub bound: Vec<Option<usize>>,
+    /// Its trigger is forced content (`search::forced`): the new tokens it makes are too.
+    pub eager: bool,
 }
 
 /// A partial plan. Its large parts are persistent vectors (`imbl`): a child node
@@ -89,6 +92,10 @@ pub struct Node {
     pub use_relations: Vector<Rc<Relation>>,
     /// Precedences posted between uses (`a` ends before `b` starts).
     pub precedences: Vector<(usize, usize)>,
+    /// The domain's forcing values and gaps (`search::forced`).
+    pub forced: Rc<Forced>,
+    /// Forced content whose synchronization comes before any other flaw.
+    pub eager: Vec<usize>,
 }
 
 /// The order in which pending synchronizations and timeline gaps are taken.
@@ -182,6 +189,8 @@ impl Node {
             uses: Vector::new(),
             use_relations: Vector::new(),
             precedences: Vector::new(),
+            forced: Rc::new(Forced::new(m)),
+            eager: Vec::new(),
         }
     }
 

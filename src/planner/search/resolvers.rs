@@ -67,8 +67,12 @@ impl Node {
                 let w = self.work.as_ref().ok_or(Fail)?;
                 let trig = &self.toks[w.trigger];
                 let target = &m.syncs[trig.sv][trig.value][w.body].body.targets[*k];
-                let (sv, value, goal) = (target.sv, target.value, trig.goal);
+                let (sv, value, goal, eager) = (target.sv, target.value, trig.goal, w.eager);
                 let o = self.new_token(m, sv, value, goal)?;
+                if eager && !self.toks[o].synced {
+                    // a new token of forced content is forced content (`forced`)
+                    self.eager.push(o);
+                }
                 self.bind(m, *k, o)
             }
             Choice::Unify(t, o) => self.unify(*t, *o),
@@ -135,6 +139,10 @@ impl Node {
             let t = self.new_token(m, sv, v, goal)?;
             self.seqs[sv].insert(at + k, t);
             self.toks[t].placed = true;
+            if self.forced.makes_new[sv][v] {
+                // its new tokens need places before other gaps close (`forced`)
+                self.eager.push(t);
+            }
             made.push(t);
         }
         Ok(made)
@@ -172,11 +180,14 @@ impl Node {
         tokens[0] = Some(t);
         let locals = self.apply_scope(&sb.scope, &tokens)?;
         self.toks[t].synced = true;
+        let eager = self.eager.contains(&t);
+        self.eager.retain(|&e| e != t);
         self.work = Some(SyncWork {
             trigger: t,
             body: b,
             locals,
             bound: vec![None; sb.body.targets.len()],
+            eager,
         });
         self.finish_body(m)
     }
