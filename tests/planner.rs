@@ -490,3 +490,25 @@ fn a_resource_token_of_its_own_is_run_by_the_zones_controller() {
     assert_ne!(rc, 0, "{err}");
     assert!(err.contains("E1009") && err.contains("q0"), "{err}");
 }
+
+/// The fbt problems with a tool change in the middle (docs/planner.md, *Search*: forced
+/// content first): cirp17 and itia v5 plan, dynamically controllable, within a few
+/// thousand partial plans (898 and 809; before, 123,389 and 142,596 in 2 s without a
+/// complete plan). The limit keeps the debug test fast and fails when the heuristic is lost.
+#[test]
+fn fbt_tool_changes_plan_with_forced_content_first() {
+    let Some(corpus) = support::corpus("the fbt problems") else { return };
+    let dir = Path::new(&corpus).join("platinum/families/fbt/domains");
+    // folder, domain, problem, partial plans at most
+    let table = [
+        ("cirp17", "cirp-a0-v1.ddl", "cirp.pdl", "3000"),
+        ("itia", "itia_v5.ddl", "itia_v5.pdl", "3000"),
+    ];
+    for (folder, domain, problem, limit) in table {
+        let (d, p) = (dir.join(folder).join(domain), dir.join(folder).join(problem));
+        let args = ["plan", d.to_str().unwrap(), p.to_str().unwrap(), "--max-nodes", limit];
+        let (rc, out, err) = tgac(&[&args[..], &["--format", "json", "-q"]].concat());
+        assert_eq!(rc, 0, "{folder}/{problem}: {err}");
+        assert!(out.contains("\"executable\":\"controllable\""), "{folder}/{problem}: {out}");
+    }
+}
