@@ -512,3 +512,25 @@ fn fbt_tool_changes_plan_with_forced_content_first() {
         assert!(out.contains("\"executable\":\"controllable\""), "{folder}/{problem}: {out}");
     }
 }
+
+/// ico v2 has no dynamically controllable plan (the base's two moves and the camera's two
+/// observations at nature's longest pass its horizon, docs/families.md): the interleaved
+/// search went through every path of the gaps before the second position (E0905 after
+/// 98,684 partial plans); the complete order's probe after 4,000 refutes it at once.
+#[test]
+fn ico_v2_is_refuted_by_the_probe_of_the_complete_order() {
+    let Some(corpus) = support::corpus("the ico problems") else { return };
+    let dir = Path::new(&corpus).join("platinum/families/ico/domains/v2");
+    let (d, p) = (dir.join("ico_1guest_1mug.ddl"), dir.join("ico_1guest_1mug_1task.pdl"));
+    let (rc, _, err) = tgac(&[
+        "plan",
+        d.to_str().unwrap(),
+        p.to_str().unwrap(),
+        "--max-nodes",
+        "6000",
+        "--error-format",
+        "json",
+    ]);
+    assert_eq!(rc, 1, "{err}");
+    assert!(err.contains("E0905") && err.contains("`g0`"), "{err}");
+}
