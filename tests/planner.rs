@@ -3,7 +3,8 @@
 //! (`// expect: CODE GOAL`: a coded diagnostic naming the goal; `// domain: FILE`
 //! another domain of `tests/planner/`); the rover example
 //! problem is planned, checked and read back in both plan syntaxes; a problem whose first
-//! line is `// plans: TOKEN; ...` must plan, its plan hold those tokens and read back as an
+//! line is `// plans: TOKEN; ...` must plan (within N partial plans, with a line `// max-nodes:
+//! N`), its plan hold those tokens and read back as an
 //! STNU that the STNU path solves (the zone solver, with a line `// solve: auto`); `--timeout`
 //! ends cleanly with E0613.
 
@@ -85,8 +86,12 @@ fn problems_that_plan_give_the_tokens_they_expect() {
             .find_map(|l| l.strip_prefix("// domain: "))
             .map_or_else(domain, |d| dir.join(d).display().to_string());
         let out = tmp(&format!("{}.plan", path.file_stem().unwrap().to_string_lossy()));
-        let (rc, _, err) =
-            tgac(&["plan", &dom, path.to_str().unwrap(), "-o", out.to_str().unwrap()]);
+        let mut args = vec!["plan", &dom, path.to_str().unwrap(), "-o", out.to_str().unwrap()];
+        // `// max-nodes: N`: it must plan within N partial plans (the search's heuristics)
+        if let Some(n) = text.lines().find_map(|l| l.strip_prefix("// max-nodes: ")) {
+            args.extend(["--max-nodes", n]);
+        }
+        let (rc, _, err) = tgac(&args);
         assert_eq!(rc, 0, "{}: {err}", path.display());
         let plan = std::fs::read_to_string(&out).unwrap();
         for token in expect.split("; ") {
@@ -475,4 +480,48 @@ fn a_resource_token_of_its_own_is_run_by_the_zones_controller() {
         tgac(&["simulate", &dom, &plan, "--controller", "stnu", "--error-format", "json"]);
     assert_ne!(rc, 0, "{err}");
     assert!(err.contains("E1009") && err.contains("q0"), "{err}");
+}
+
+/// The fbt problems with a tool change in the middle (docs/planner.md, *Search*: forced
+/// content first): cirp17 and itia v5 plan, dynamically controllable, within a few
+/// thousand partial plans (898 and 809; before, 123,389 and 142,596 in 2 s without a
+/// complete plan). The limit keeps the debug test fast and fails when the heuristic is lost.
+#[test]
+fn fbt_tool_changes_plan_with_forced_content_first() {
+    let Some(corpus) = support::corpus("the fbt problems") else { return };
+    let dir = Path::new(&corpus).join("platinum/families/fbt/domains");
+    // folder, domain, problem, partial plans at most
+    let table = [
+        ("cirp17", "cirp-a0-v1.ddl", "cirp.pdl", "3000"),
+        ("itia", "itia_v5.ddl", "itia_v5.pdl", "3000"),
+    ];
+    for (folder, domain, problem, limit) in table {
+        let (d, p) = (dir.join(folder).join(domain), dir.join(folder).join(problem));
+        let args = ["plan", d.to_str().unwrap(), p.to_str().unwrap(), "--max-nodes", limit];
+        let (rc, out, err) = tgac(&[&args[..], &["--format", "json", "-q"]].concat());
+        assert_eq!(rc, 0, "{folder}/{problem}: {err}");
+        assert!(out.contains("\"executable\":\"controllable\""), "{folder}/{problem}: {out}");
+    }
+}
+
+/// ico v2 has no dynamically controllable plan (the base's two moves and the camera's two
+/// observations at nature's longest pass its horizon, docs/families.md): the interleaved
+/// search went through every path of the gaps before the second position (E0905 after
+/// 98,684 partial plans); the complete order's probe after 4,000 refutes it at once.
+#[test]
+fn ico_v2_is_refuted_by_the_probe_of_the_complete_order() {
+    let Some(corpus) = support::corpus("the ico problems") else { return };
+    let dir = Path::new(&corpus).join("platinum/families/ico/domains/v2");
+    let (d, p) = (dir.join("ico_1guest_1mug.ddl"), dir.join("ico_1guest_1mug_1task.pdl"));
+    let (rc, _, err) = tgac(&[
+        "plan",
+        d.to_str().unwrap(),
+        p.to_str().unwrap(),
+        "--max-nodes",
+        "6000",
+        "--error-format",
+        "json",
+    ]);
+    assert_eq!(rc, 1, "{err}");
+    assert!(err.contains("E0905") && err.contains("`g0`"), "{err}");
 }
