@@ -234,12 +234,14 @@ fn first_not_dc_hub(nodes: usize) -> Network {
 const HUB_SIZES: [usize; 4] = [6, 8, 10, 12];
 
 /// `TGAC_HUB_DIR=DIR cargo bench --bench solve`: writes the hub games of
-/// [`HUB_SIZES`] as UPPAAL XML (`DIR/hub-nN.xml`), for timing the whole `tgac solve`
-/// command on them (docs/solver.md, "The cost of evidence").
+/// [`HUB_SIZES`] and the 20-point one ([`hub_20`]) as UPPAAL XML (`DIR/hub-nN.xml`),
+/// for timing the whole `tgac solve` command on them (docs/solver.md, "The cost of
+/// evidence").
 fn write_hubs(dir: &std::path::Path) {
-    for nodes in HUB_SIZES {
+    let games = HUB_SIZES.into_iter().map(|n| (n, first_not_dc_hub(n)));
+    for (nodes, game) in games.chain(std::iter::once((20, hub_20()))) {
         let path = dir.join(format!("hub-n{nodes}.xml"));
-        std::fs::write(&path, tgac::export::xml::write(&first_not_dc_hub(nodes))).expect("writes");
+        std::fs::write(&path, tgac::export::xml::write(&game)).expect("writes");
         println!("{}", path.display());
     }
 }

@@ -4,8 +4,9 @@
 
 use super::model::*;
 use crate::diagnostic::Diagnostic;
-use crate::solver::semantics::{Discrete, Move, System, join};
+use crate::solver::semantics::{Discrete, Move, System, eval, join};
 use crate::solver::zone::{Dbm, Federation};
+use crate::ta::Prop;
 use std::collections::{BinaryHeap, HashMap, VecDeque};
 use std::time::{Duration, Instant};
 
@@ -131,6 +132,15 @@ impl<'n> Game<'n> {
 
     /// Whether `disc` is one of the states the sink stands for (without interning it).
     pub fn leads_to_sink(&self, disc: &Discrete) -> bool {
+        // Decided on the discrete state alone when the objective's propositions do
+        // not depend on the clocks there (no federation is built): every nature move
+        // of every state is tested when the state is interned.
+        match (truth(&self.obj.goal, disc), truth(&self.obj.bad, disc)) {
+            (Err(_), _) | (_, Err(_)) => return false,
+            (Ok(Some(true)), _) | (_, Ok(Some(false))) => return false,
+            (Ok(Some(false)), Ok(Some(true))) => return true,
+            _ => {}
+        }
         let goal = self.sys.prop(&self.obj.goal, disc);
         let bad = self.sys.prop(&self.obj.bad, disc);
         matches!((goal, bad), (Ok(g), Ok(b)) if is_sink(self.sys.dim, &g, &b))
@@ -487,6 +497,32 @@ fn is_sink(dim: usize, goal: &Federation, bad: &Federation) -> bool {
     goal.is_empty() && bad.contains_dbm(&Dbm::universe(dim))
 }
 
+/// Whether `p` holds in `d` for every clock valuation (`Some(true)`) or for none
+/// (`Some(false)`), told from the discrete state alone; `None` when that depends on
+/// the clocks. Fails where [`System::prop`] fails (every operand is evaluated, as
+/// there).
+fn truth(p: &Prop, d: &Discrete) -> Result<Option<bool>, String> {
+    Ok(match p {
+        Prop::True => Some(true),
+        Prop::False => Some(false),
+        Prop::At(a, l) => Some(d.locs[*a] == *l),
+        Prop::Data(e) => Some(eval(e, &d.vars)? != 0),
+        Prop::Clock(_) => None,
+        Prop::Not(q) => truth(q, d)?.map(|b| !b),
+        Prop::And(qs) | Prop::Or(qs) => {
+            let and = matches!(p, Prop::And(_));
+            let parts = qs.iter().map(|q| truth(q, d)).collect::<Result<Vec<_>, _>>()?;
+            if parts.contains(&Some(!and)) {
+                Some(!and)
+            } else if parts.iter().all(|t| *t == Some(and)) {
+                Some(and)
+            } else {
+                None
+            }
+        }
+    })
+}
+
 /// Where nature must move (see [`Game`]'s update rules).
 pub fn forcing(sys: &System, d: &Discrete, z: &Dbm, ctrl_enabled: &Federation) -> Federation {
     let stuck = sys.time_boundary(d, z, false).subtract(ctrl_enabled);
@@ -498,4 +534,64 @@ pub(crate) struct MoveSets {
     pub ctrl_out: Federation,
     pub unc_into: Federation,
     pub unc_out: Federation,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ta::builder::NetBuilder;
+    use crate::ta::{BinOp, ClockAtom, Expr, Rel};
+
+    /// `truth` agrees with `System::prop`: where it decides, the set is every
+    /// valuation or none; it fails where `prop` fails.
+    #[test]
+    fn truth_decides_what_prop_finds_without_clocks() {
+        let mut b = NetBuilder::new("t");
+        let x = b.clock("x");
+        let v = b.int("v", 0, 3, 2);
+        let a = b.automaton("A");
+        let (l0, l1) = (b.loc(a, "l0"), b.loc(a, "l1"));
+        b.edge(a, l0, l1);
+        let net = b.build();
+        let sys = System::new(&net, &[]).expect("a system");
+        let d = sys.initial();
+        let at = |l| Prop::At(a, l);
+        let not = |p: Prop| Prop::Not(Box::new(p));
+        let data =
+            |op, c| Prop::Data(Expr::Bin(op, Box::new(Expr::Var(v)), Box::new(Expr::Int(c))));
+        let clock = Prop::Clock(ClockAtom { clock: x, minus: None, rel: Rel::Le, constant: 3 });
+        let fails = data(BinOp::Div, 0);
+        let cases: Vec<(Prop, Result<Option<bool>, ()>)> = vec![
+            (Prop::True, Ok(Some(true))),
+            (Prop::False, Ok(Some(false))),
+            (at(l0), Ok(Some(true))),
+            (at(l1), Ok(Some(false))),
+            (not(not(at(l1))), Ok(Some(false))),
+            (data(BinOp::Eq, 2), Ok(Some(true))),
+            (clock.clone(), Ok(None)),
+            (not(clock.clone()), Ok(None)),
+            (Prop::And(vec![at(l0), clock.clone()]), Ok(None)),
+            (Prop::And(vec![at(l1), clock.clone()]), Ok(Some(false))),
+            (Prop::Or(vec![at(l0), clock.clone()]), Ok(Some(true))),
+            (Prop::Or(vec![at(l1), clock.clone()]), Ok(None)),
+            (Prop::And(vec![]), Ok(Some(true))),
+            (Prop::Or(vec![]), Ok(Some(false))),
+            (fails.clone(), Err(())),
+            // (every operand is evaluated, as `prop` does)
+            (Prop::And(vec![at(l1), fails.clone()]), Err(())),
+            (Prop::Or(vec![at(l0), fails]), Err(())),
+        ];
+        for (p, want) in cases {
+            let got = truth(&p, &d).map_err(|_| ());
+            assert_eq!(got, want, "{p:?}");
+            match (sys.prop(&p, &d), got) {
+                (Ok(f), Ok(Some(true))) => {
+                    assert!(f.contains_dbm(&Dbm::universe(sys.dim)), "{p:?}")
+                }
+                (Ok(f), Ok(Some(false))) => assert!(f.is_empty(), "{p:?}"),
+                (Ok(_), Ok(None)) | (Err(_), Err(())) => {}
+                (prop, _) => panic!("{p:?}: prop gives {prop:?}"),
+            }
+        }
+    }
 }

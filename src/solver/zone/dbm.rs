@@ -67,7 +67,11 @@ impl Dbm {
 
     /// Whether the zone is the universe (every clock `≥ 0`, nothing more).
     pub fn is_universe(&self) -> bool {
-        *self == Dbm::universe(self.dim)
+        let d = self.dim;
+        self.m.iter().enumerate().all(|(k, &b)| {
+            let (i, j) = (k / d, k % d);
+            b == if i == 0 || i == j { Bound::LE_ZERO } else { Bound::INF }
+        })
     }
 
     fn set_empty(&mut self) {
@@ -461,6 +465,23 @@ mod tests {
         let mut z = Dbm::zero(3);
         z.up();
         assert!(z.contains_point(&[0.0, 2.5, 2.5]) && !z.contains_point(&[0.0, 2.5, 2.0]));
+    }
+
+    #[test]
+    fn universe_is_told_apart() {
+        let mut up = Dbm::zero(3);
+        up.up();
+        for (z, universe) in [
+            (Dbm::universe(3), true),
+            (Dbm::universe(1), true),
+            (Dbm::zero(3), false),
+            (Dbm::empty(3), false),
+            (up, false),
+            (z2(&[(1, 0, Bound::le(3))]), false),
+            (z2(&[(1, 2, Bound::lt(7))]), false),
+        ] {
+            assert_eq!(z.is_universe(), universe, "{z:?}");
+        }
     }
 
     #[test]

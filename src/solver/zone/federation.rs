@@ -129,6 +129,11 @@ impl Federation {
         if z.is_empty() || self.zones.iter().all(|m| !m.may_intersect(z)) {
             return;
         }
+        if z.is_universe() {
+            // (nothing is left, and the universe's constraints need not be computed)
+            self.zones.clear();
+            return;
+        }
         let cs = z.constraints();
         let old = std::mem::take(&mut self.zones);
         for m in old {
@@ -412,6 +417,23 @@ mod tests {
         assert!(Federation::pred_t(&u, &Federation::empty(1)).set_eq(&u));
         assert!(Federation::pred_t(&u, &u).is_empty());
         assert!(u.subtract(&u).is_empty());
+    }
+
+    #[test]
+    fn the_universe_subtracted_leaves_nothing() {
+        let mut diagonal = Dbm::zero(3);
+        diagonal.up();
+        for f in [
+            Federation::universe(3),
+            Federation::from_dbm(diagonal),
+            Federation::from_zones(
+                3,
+                [zone(&[(1, 0, Bound::le(2))]), zone(&[(0, 2, Bound::lt(-4))])],
+            ),
+        ] {
+            assert!(f.subtract(&Federation::universe(3)).is_empty());
+            assert!(f.subtract_dbm(&Dbm::universe(3)).is_empty());
+        }
     }
 
     #[test]
