@@ -22,7 +22,8 @@ impl Dbm {
         // rep[i]: the smallest clock whose difference to i is fixed; each class is written
         // as equalities to its representative (a pair of opposite non-strict bounds).
         let mut rep: Vec<usize> = (0..n).collect();
-        let mut out = Vec::new();
+        // A zone of a game's state has a bound or two per clock, most of them kept.
+        let mut out = Vec::with_capacity(2 * n);
         for i in 0..n {
             if rep[i] != i {
                 continue;
