@@ -510,15 +510,17 @@ fn truth(p: &Prop, d: &Discrete) -> Result<Option<bool>, String> {
         Prop::Clock(_) => None,
         Prop::Not(q) => truth(q, d)?.map(|b| !b),
         Prop::And(qs) | Prop::Or(qs) => {
+            // An operand at `!and` decides; all at `and`, or unknown. No early return:
+            // every operand is evaluated, so that an error is found as `prop` finds it.
             let and = matches!(p, Prop::And(_));
-            let parts = qs.iter().map(|q| truth(q, d)).collect::<Result<Vec<_>, _>>()?;
-            if parts.contains(&Some(!and)) {
-                Some(!and)
-            } else if parts.iter().all(|t| *t == Some(and)) {
-                Some(and)
-            } else {
-                None
+            let (mut decided, mut known) = (false, true);
+            for q in qs {
+                match truth(q, d)? {
+                    Some(b) => decided |= b != and,
+                    None => known = false,
+                }
             }
+            if decided { Some(!and) } else { known.then_some(and) }
         }
     })
 }
